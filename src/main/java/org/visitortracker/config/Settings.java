@@ -62,7 +62,7 @@ public final class Settings {
         String v = raw(key);
         double d;
         if (v == null || v.isEmpty()) {
-            d = def;
+            return def; // defaults are valid by construction; NaN may mean "not set"
         } else {
             try {
                 d = Double.parseDouble(v);

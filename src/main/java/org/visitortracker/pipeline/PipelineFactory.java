@@ -1,0 +1,68 @@
+package org.visitortracker.pipeline;
+
+import org.visitortracker.core.analysis.BehaviourPredictor;
+import org.visitortracker.core.analysis.DepthEstimator;
+import org.visitortracker.core.analysis.DirectionEstimator;
+import org.visitortracker.core.analysis.GroundProjection;
+import org.visitortracker.core.analysis.SpeedEstimator;
+import org.visitortracker.core.track.LostVisitorSearch;
+import org.visitortracker.core.track.MultiObjectTracker;
+
+/**
+ * Builds the core objects of one run from its configuration. The agents and the single-thread runner
+ * take every core object from here, so both compute the same thing.
+ */
+public interface PipelineFactory {
+    String sequenceName();
+
+    double frameRate();
+
+    int width();
+
+    int height();
+
+    /** Frames to process: the sequence length, or fewer with --max-frames; 0 = until the stream ends. */
+    int maxFrames();
+
+    /** Null when tracking runs on det.txt boxes alone, with no pixels. */
+    Stages.FrameReader openFrames();
+
+    Stages.MotionStage newMotionStage();
+
+    Stages.ObjectStage newObjectStage();
+
+    Stages.AppearanceStage newAppearanceStage();
+
+    MultiObjectTracker newTracker();
+
+    LostVisitorSearch newSearch();
+
+    /** Null without a ground-plane calibration. */
+    GroundProjection groundProjection();
+
+    AnalysisConfig analysis();
+
+    /** The effective configuration, as text for the runs table. */
+    String describe();
+
+    default SpeedEstimator newSpeedEstimator() {
+        AnalysisConfig a = analysis();
+        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), a.speedLimit(), a.speedRearmRatio());
+    }
+
+    default DirectionEstimator newDirectionEstimator() {
+        AnalysisConfig a = analysis();
+        return new DirectionEstimator(a.kinematicsWindow(), a.directionMinSpeed());
+    }
+
+    default DepthEstimator newDepthEstimator() {
+        AnalysisConfig a = analysis();
+        return new DepthEstimator(a.cameraHeight(), a.cameraTiltDegrees(), a.focalPixels(), height() / 2.0,
+                a.cameraGroundX(), a.cameraGroundY());
+    }
+
+    default BehaviourPredictor newPredictor() {
+        AnalysisConfig a = analysis();
+        return new BehaviourPredictor(a.predictionWindow(), a.predictionHorizon(), a.predictionDamping());
+    }
+}

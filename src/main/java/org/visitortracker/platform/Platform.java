@@ -1,0 +1,126 @@
+package org.visitortracker.platform;
+
+import jade.core.Profile;
+import jade.core.ProfileImpl;
+import jade.core.Runtime;
+import jade.wrapper.AgentContainer;
+import jade.wrapper.AgentController;
+import jade.wrapper.StaleProxyException;
+import org.visitortracker.agents.BehaviourPredictionAgent;
+import org.visitortracker.agents.ControlAgent;
+import org.visitortracker.agents.CountAgent;
+import org.visitortracker.agents.DepthAgent;
+import org.visitortracker.agents.DirectionAgent;
+import org.visitortracker.agents.HistogramAgent;
+import org.visitortracker.agents.MotionDetectionAgent;
+import org.visitortracker.agents.PositionAgent;
+import org.visitortracker.agents.SearchAgent;
+import org.visitortracker.agents.SpeedAgent;
+import org.visitortracker.agents.TrackingAgent;
+import org.visitortracker.pipeline.RunContext;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.logging.Level;
+import java.util.logging.Logger;
+
+/**
+ * A JADE main container in this JVM and the tracker's agents in it. JADE is our distributed engine:
+ * the same agents can live in other containers on other hosts (docs/distributed.md); nothing here
+ * replaces it.
+ */
+public final class Platform implements AutoCloseable {
+    /** Agent names and classes, in start order: sinks before sources, so no message waits for its receiver. */
+    public static final Map<String, Class<?>> AGENTS = new LinkedHashMap<>();
+
+    static {
+        AGENTS.put("tracking", TrackingAgent.class);
+        AGENTS.put("count", CountAgent.class);
+        AGENTS.put("prediction", BehaviourPredictionAgent.class);
+        AGENTS.put("speed", SpeedAgent.class);
+        AGENTS.put("direction", DirectionAgent.class);
+        AGENTS.put("depth", DepthAgent.class);
+        AGENTS.put("position", PositionAgent.class);
+        AGENTS.put("search", SearchAgent.class);
+        AGENTS.put("histogram", HistogramAgent.class);
+        AGENTS.put("control", ControlAgent.class);
+        AGENTS.put("motion", MotionDetectionAgent.class);
+    }
+
+    private final AgentContainer container;
+
+    private Platform(AgentContainer container) {
+        this.container = container;
+    }
+
+    /** JADE's java.util.logging floods the terminal at INFO; keep it to warnings unless asked. */
+    public static void quietLogging(boolean verbose) {
+        Level level = verbose ? Level.INFO : Level.WARNING;
+        Logger root = Logger.getLogger("");
+        root.setLevel(level);
+        for (var h : root.getHandlers()) h.setLevel(level);
+        Logger.getLogger("jade").setLevel(verbose ? Level.INFO : Level.SEVERE);
+    }
+
+    public static Platform start(PlatformConfig cfg) {
+        Runtime rt = Runtime.instance();
+        rt.setCloseVM(false);
+        ProfileImpl p = new ProfileImpl(cfg.host(), cfg.port(), cfg.platformName(), true);
+        p.setParameter(Profile.LOCAL_HOST, cfg.host());
+        p.setParameter(Profile.LOCAL_PORT, Integer.toString(cfg.port()));
+        if (!cfg.httpMtp()) p.setParameter("nomtp", "true");
+        if (cfg.loopbackOnly()) {
+            // -local-host alone still listens on every interface.
+            p.setParameter("jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly", "true");
+            p.setParameter("detect-main", "false");
+        }
+        p.setParameter(Profile.FILE_DIR, System.getProperty("java.io.tmpdir") + "/");
+        AgentContainer c = rt.createMainContainer(p);
+        if (c == null) {
+            throw new IllegalStateException("JADE main container did not start on " + cfg.host() + ":" + cfg.port()
+                    + " (port in use? set platform.port)");
+        }
+        return new Platform(c);
+    }
+
+    public AgentContainer container() {
+        return container;
+    }
+
+    /** Starts every role agent with the run context. */
+    public List<AgentController> startTracker(RunContext ctx) {
+        List<AgentController> started = new ArrayList<>();
+        try {
+            for (Map.Entry<String, Class<?>> e : AGENTS.entrySet()) {
+                AgentController a = container.createNewAgent(e.getKey(), e.getValue().getName(), new Object[] {ctx});
+                a.start();
+                started.add(a);
+            }
+        } catch (StaleProxyException e) {
+            throw new IllegalStateException("cannot start agents: " + e.getMessage(), e);
+        }
+        return started;
+    }
+
+    /** JADE's RMA and a Sniffer already watching the tracker's agents (one name per argument: no ';' parsing). */
+    public void startGui() {
+        try {
+            container.createNewAgent("rma", "jade.tools.rma.rma", new Object[0]).start();
+            Object[] sniffed = AGENTS.keySet().toArray(new Object[0]);
+            container.createNewAgent("sniffer", "jade.tools.sniffer.Sniffer", sniffed).start();
+        } catch (StaleProxyException e) {
+            throw new IllegalStateException("cannot start the JADE GUI: " + e.getMessage(), e);
+        }
+    }
+
+    @Override
+    public void close() {
+        try {
+            container.kill();
+        } catch (StaleProxyException ignored) {
+            // already gone
+        }
+    }
+}
