@@ -1,0 +1,35 @@
+package org.visitortracker.core.track;
+
+import org.visitortracker.core.model.ColorHistogram;
+import org.visitortracker.core.model.Detection;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Result of the first phase of a frame: active tracks predicted and matched.
+ *
+ * @param frame       the frame
+ * @param detections  all detections of the frame
+ * @param appearances same order as detections, or null without frames
+ * @param matches     track (internal key) to detection index
+ * @param unmatched   detections left for the lost-visitor search and for new tracks
+ * @param newlyLost   visitors lost in this frame, to hand to the search
+ */
+public record AssociationStep(int frame, List<Detection> detections, List<ColorHistogram> appearances,
+                              List<Match> matches, List<UnmatchedDetection> unmatched, List<LostVisitor> newlyLost) {
+
+    public AssociationStep {
+        detections = List.copyOf(detections);
+        appearances = appearances == null ? null : java.util.Collections.unmodifiableList(new ArrayList<>(appearances));
+        matches = List.copyOf(matches);
+        unmatched = List.copyOf(unmatched);
+        newlyLost = List.copyOf(newlyLost);
+    }
+
+    /** An active track matched to a detection. {@code trackKey} is internal to the tracker. */
+    public record Match(int trackKey, int detectionIndex, double cost) {}
+
+    /** A detection no active track took, with its appearance (null when unknown). */
+    public record UnmatchedDetection(int index, Detection detection, ColorHistogram appearance) {}
+}

@@ -1,0 +1,111 @@
+package org.visitortracker.core.track;
+
+import org.ejml.simple.SimpleMatrix;
+import org.visitortracker.core.model.BoundingBox;
+
+/**
+ * Constant-velocity Kalman filter (Kalman 1960) of one box, state
+ * {@code [cx, cy, a, h, vcx, vcy, va, vh]} (centre, aspect w/h, height and their rates per frame),
+ * measurement {@code [cx, cy, a, h]}.
+ *
+ * <p>Why not SORT's {@code [x, y, s, r]} (area, aspect, no aspect rate): a walking person's area
+ * changes quadratically with distance and SORT's area velocity can drive the predicted area
+ * negative (its code has a guard for that); height changes linearly with distance, and the aspect
+ * is nearly constant. The noise standard deviations are proportional to the box height, as in
+ * Deep SORT (Wojke et al. 2017), so the same two parameters suit 640x480 and 1920x1080 sequences
+ * and near and far people alike.
+ */
+public final class KalmanBoxFilter {
+    private static final int N = 8;
+    private final double posWeight;
+    private final double velWeight;
+    private SimpleMatrix x;
+    private SimpleMatrix p;
+    private static final SimpleMatrix F = transition();
+    private static final SimpleMatrix H = measurement();
+
+    /**
+     * @param posWeight position noise std as a fraction of the height (Deep SORT: 1/20)
+     * @param velWeight velocity noise std as a fraction of the height per frame (Deep SORT: 1/160)
+     */
+    public KalmanBoxFilter(BoundingBox box, double posWeight, double velWeight) {
+        this.posWeight = posWeight;
+        this.velWeight = velWeight;
+        double[] z = toMeasurement(box);
+        x = new SimpleMatrix(N, 1);
+        for (int i = 0; i < 4; i++) x.set(i, 0, z[i]);
+        double h = z[3];
+        double[] std = {2 * posWeight * h, 2 * posWeight * h, 1e-2, 2 * posWeight * h,
+                10 * velWeight * h, 10 * velWeight * h, 1e-5, 10 * velWeight * h};
+        p = diag(std);
+    }
+
+    private static SimpleMatrix transition() {
+        SimpleMatrix f = SimpleMatrix.identity(N);
+        for (int i = 0; i < 4; i++) f.set(i, i + 4, 1);
+        return f;
+    }
+
+    private static SimpleMatrix measurement() {
+        SimpleMatrix h = new SimpleMatrix(4, N);
+        for (int i = 0; i < 4; i++) h.set(i, i, 1);
+        return h;
+    }
+
+    private static SimpleMatrix diag(double[] std) {
+        SimpleMatrix m = new SimpleMatrix(std.length, std.length);
+        for (int i = 0; i < std.length; i++) m.set(i, i, std[i] * std[i]);
+        return m;
+    }
+
+    static double[] toMeasurement(BoundingBox b) {
+        double h = Math.max(b.height(), 1e-6);
+        return new double[]{b.centerX(), b.centerY(), b.width() / h, h};
+    }
+
+    /** Advance one frame. */
+    public void predict() {
+        double h = Math.max(x.get(3), 1);
+        double[] std = {posWeight * h, posWeight * h, 1e-2, posWeight * h,
+                velWeight * h, velWeight * h, 1e-5, velWeight * h};
+        x = F.mult(x);
+        p = F.mult(p).mult(F.transpose()).plus(diag(std));
+        // A box cannot shrink through zero; stop the shrinking instead of flipping it.
+        if (x.get(3) < 1) { x.set(3, 1); x.set(7, 0); }
+        if (x.get(2) < 1e-3) { x.set(2, 1e-3); x.set(6, 0); }
+    }
+
+    public void update(BoundingBox box) {
+        double[] zArr = toMeasurement(box);
+        SimpleMatrix z = new SimpleMatrix(4, 1);
+        for (int i = 0; i < 4; i++) z.set(i, 0, zArr[i]);
+        double h = Math.max(x.get(3), 1);
+        SimpleMatrix r = diag(new double[]{posWeight * h, posWeight * h, 1e-1, posWeight * h});
+        SimpleMatrix s = H.mult(p).mult(H.transpose()).plus(r);
+        SimpleMatrix k = p.mult(H.transpose()).mult(s.invert());
+        x = x.plus(k.mult(z.minus(H.mult(x))));
+        p = SimpleMatrix.identity(N).minus(k.mult(H)).mult(p);
+    }
+
+    /** Replace the position and size, keep a velocity estimate (pixels per frame of the centre). */
+    public void reset(BoundingBox box, double vx, double vy) {
+        KalmanBoxFilter fresh = new KalmanBoxFilter(box, posWeight, velWeight);
+        x = fresh.x;
+        p = fresh.p;
+        x.set(4, vx);
+        x.set(5, vy);
+    }
+
+    public BoundingBox box() {
+        double h = Math.max(x.get(3), 0);
+        double w = Math.max(x.get(2), 0) * h;
+        return new BoundingBox(x.get(0) - w / 2, x.get(1) - h / 2, w, h);
+    }
+
+    public double vx() { return x.get(4); }
+    public double vy() { return x.get(5); }
+    public double vh() { return x.get(7); }
+
+    /** Variance of the centre x estimate (pixels^2). */
+    public double varianceX() { return p.get(0, 0); }
+}

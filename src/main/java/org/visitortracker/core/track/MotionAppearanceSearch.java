@@ -1,0 +1,96 @@
+package org.visitortracker.core.track;
+
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.ColorHistogram;
+import org.visitortracker.core.track.internal.GatedAssignment;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Lost-visitor search of {@link VisitorTracker}: each lost visitor is expected at its last centre
+ * moved on by its velocity for the frames it has been missing (constant velocity through the
+ * occlusion). A detection is a candidate when its centre lies within a gate around that point whose
+ * radius, in units of the visitor's last box height, starts at {@code search-gate} and widens by
+ * {@code search-gate-growth} per second missing (the longer the gap, the less the straight line
+ * holds), and when its height is within {@code search-size-ratio} of the last one. Cost = distance /
+ * radius + search-appearance-weight * (1 - histogram correlation) when both histograms exist; the
+ * assignment is exact (Hungarian) over all lost visitors and candidates of the frame.
+ */
+public final class MotionAppearanceSearch implements LostVisitorSearch {
+    private final TrackerConfig cfg;
+    private final double frameRate;
+    private final int maxFrames;
+    private final Map<Integer, LostVisitor> lost = new LinkedHashMap<>();
+
+    public MotionAppearanceSearch(TrackerConfig cfg, double frameRate) {
+        if (!(frameRate > 0)) throw new IllegalArgumentException("frame rate must be > 0, got " + frameRate);
+        this.cfg = cfg;
+        this.frameRate = frameRate;
+        this.maxFrames = TrackerConfig.frames(cfg.searchSeconds(), frameRate);
+    }
+
+    @Override
+    public void onLost(LostVisitor visitor) {
+        lost.put(visitor.id(), visitor);
+    }
+
+    @Override
+    public void forget(int visitorId) {
+        lost.remove(visitorId);
+    }
+
+    @Override
+    public Collection<Integer> lostIds() {
+        return List.copyOf(lost.keySet());
+    }
+
+    /** Where the visitor should be at {@code frame}: centre x, centre y. */
+    public static double[] expectedCentre(LostVisitor v, int frame) {
+        int dt = frame - v.lastFrame();
+        BoundingBox b = v.lastBox();
+        return new double[]{b.centerX() + v.vx() * dt, b.centerY() + v.vy() * dt};
+    }
+
+    /** Matching cost of visitor v and a detection at frame; NaN when outside the gate. */
+    public double cost(LostVisitor v, int frame, BoundingBox box, ColorHistogram appearance) {
+        int dt = frame - v.lastFrame();
+        if (dt <= 0 || dt > maxFrames) return Double.NaN;
+        double h = Math.max(v.lastBox().height(), 1);
+        double ratio = Math.max(h, box.height()) / Math.max(Math.min(h, box.height()), 1e-6);
+        if (ratio > cfg.searchSizeRatio()) return Double.NaN;
+        double[] c = expectedCentre(v, frame);
+        double radius = h * (cfg.searchGate() + cfg.searchGateGrowth() * dt / frameRate);
+        double d = Math.hypot(box.centerX() - c[0], box.centerY() - c[1]);
+        if (d > radius) return Double.NaN;
+        double cost = d / radius;
+        if (appearance != null && v.model() != null) {
+            cost += cfg.searchAppearanceWeight() * (1 - appearance.correlation(v.model()));
+        }
+        return cost;
+    }
+
+    @Override
+    public List<Recovery> search(int frame, List<AssociationStep.UnmatchedDetection> unmatched) {
+        List<LostVisitor> rows = new ArrayList<>();
+        for (LostVisitor v : lost.values()) if (v.lastFrame() < frame) rows.add(v);
+        List<Recovery> out = new ArrayList<>();
+        if (rows.isEmpty() || unmatched.isEmpty()) return out;
+        double[][] cost = new double[rows.size()][unmatched.size()];
+        for (int i = 0; i < rows.size(); i++) {
+            for (int j = 0; j < unmatched.size(); j++) {
+                AssociationStep.UnmatchedDetection u = unmatched.get(j);
+                cost[i][j] = cost(rows.get(i), frame, u.detection().box(), u.appearance());
+            }
+        }
+        for (GatedAssignment.Pair p : GatedAssignment.solve(cost)) {
+            LostVisitor v = rows.get(p.row());
+            out.add(new Recovery(v.id(), unmatched.get(p.col()).index(), p.cost()));
+            lost.remove(v.id());
+        }
+        return out;
+    }
+}

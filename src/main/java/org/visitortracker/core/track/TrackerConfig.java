@@ -1,0 +1,102 @@
+package org.visitortracker.core.track;
+
+import org.visitortracker.config.ConfigException;
+import org.visitortracker.config.Settings;
+
+/**
+ * Settings of the tracking core, keys {@code tracker.*} (documented in agents.properties).
+ * Durations are in seconds and turned into frames with the source's frame rate, so one setting
+ * serves a 7 fps and a 30 fps camera.
+ */
+public record TrackerConfig(
+        Method method,
+        double similarityThreshold,
+        double paperIouThreshold,
+        double histogramAlpha,
+        double iouThreshold,
+        int minHits,
+        int maxAge,
+        double highScore,
+        boolean lowScoreStage,
+        double lowIouThreshold,
+        double appearanceWeight,
+        double searchSeconds,
+        double searchGate,
+        double searchGateGrowth,
+        double searchSizeRatio,
+        double searchAppearanceWeight,
+        double kalmanPositionNoise,
+        double kalmanVelocityNoise,
+        boolean interpolate,
+        double interpolateMaxGapSeconds) {
+
+    public enum Method { VISITOR, PAPER }
+
+    public static final String PREFIX = "tracker.";
+
+    public TrackerConfig {
+        if (method == null) throw new ConfigException(PREFIX + "method", "must be visitor or paper");
+        range("similarity-threshold", similarityThreshold, -1, 1);
+        range("paper-iou-threshold", paperIouThreshold, 0, 1);
+        if (!(histogramAlpha > 0 && histogramAlpha <= 1)) {
+            throw new ConfigException(PREFIX + "histogram-alpha", histogramAlpha + " is out of range; allowed above 0 up to 1");
+        }
+        range("iou-threshold", iouThreshold, 0, 1);
+        if (minHits < 1 || minHits > 100) throw new ConfigException(PREFIX + "min-hits", minHits + " is out of range; allowed 1 to 100");
+        if (maxAge < 0 || maxAge > 1000) throw new ConfigException(PREFIX + "max-age", maxAge + " is out of range; allowed 0 to 1000");
+        range("high-score", highScore, 0, 1);
+        range("low-iou-threshold", lowIouThreshold, 0, 1);
+        range("appearance-weight", appearanceWeight, 0, 10);
+        range("search-seconds", searchSeconds, 0, 3600);
+        range("search-gate", searchGate, 0, 100);
+        range("search-gate-growth", searchGateGrowth, 0, 100);
+        range("search-size-ratio", searchSizeRatio, 1, 10);
+        range("search-appearance-weight", searchAppearanceWeight, 0, 10);
+        if (!(kalmanPositionNoise > 0 && kalmanPositionNoise <= 10)) {
+            throw new ConfigException(PREFIX + "kalman-position-noise", kalmanPositionNoise + " is out of range; allowed above 0 up to 10");
+        }
+        if (!(kalmanVelocityNoise > 0 && kalmanVelocityNoise <= 10)) {
+            throw new ConfigException(PREFIX + "kalman-velocity-noise", kalmanVelocityNoise + " is out of range; allowed above 0 up to 10");
+        }
+        range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
+    }
+
+    private static void range(String key, double v, double min, double max) {
+        if (!(v >= min && v <= max)) {
+            throw new ConfigException(PREFIX + key, v + " is out of range; allowed " + min + " to " + max);
+        }
+    }
+
+    public static TrackerConfig defaults() {
+        return from(Settings.empty());
+    }
+
+    public static TrackerConfig from(Settings s) {
+        return new TrackerConfig(
+                s.getEnum(PREFIX + "method", Method.VISITOR),
+                s.getDouble(PREFIX + "similarity-threshold", 0.8, -1, 1),
+                s.getDouble(PREFIX + "paper-iou-threshold", 0.3, 0, 1),
+                s.getDouble(PREFIX + "histogram-alpha", 0.3, 0, 1),
+                s.getDouble(PREFIX + "iou-threshold", 0.3, 0, 1),
+                s.getInt(PREFIX + "min-hits", 3, 1, 100),
+                s.getInt(PREFIX + "max-age", 1, 0, 1000),
+                s.getDouble(PREFIX + "high-score", 0.6, 0, 1),
+                s.getBoolean(PREFIX + "low-score-stage", true),
+                s.getDouble(PREFIX + "low-iou-threshold", 0.5, 0, 1),
+                s.getDouble(PREFIX + "appearance-weight", 0.5, 0, 10),
+                s.getDouble(PREFIX + "search-seconds", 4, 0, 3600),
+                s.getDouble(PREFIX + "search-gate", 0.5, 0, 100),
+                s.getDouble(PREFIX + "search-gate-growth", 0.5, 0, 100),
+                s.getDouble(PREFIX + "search-size-ratio", 1.5, 1, 10),
+                s.getDouble(PREFIX + "search-appearance-weight", 1.0, 0, 10),
+                s.getDouble(PREFIX + "kalman-position-noise", 1.0 / 20, 0, 10),
+                s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
+                s.getBoolean(PREFIX + "interpolate", false),
+                s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600));
+    }
+
+    /** A duration in frames at {@code frameRate}, at least 0. */
+    public static int frames(double seconds, double frameRate) {
+        return (int) Math.round(seconds * frameRate);
+    }
+}

@@ -1,0 +1,26 @@
+package org.visitortracker.core.track;
+
+import org.visitortracker.core.model.TrackedObject;
+
+import java.util.List;
+
+/**
+ * What one frame changed.
+ *
+ * @param frame     the frame
+ * @param tracked   confirmed visitors seen in this frame: the MOT results lines of this frame
+ * @param born      visitor ids registered in this frame
+ * @param lost      visitors that stopped being matched and were handed to the lost-visitor search
+ * @param recovered lost visitors given back by the search in this frame
+ * @param departed  visitors deleted in this frame (lost for too long)
+ */
+public record TrackerUpdate(int frame, List<TrackedObject> tracked, List<Integer> born, List<Integer> lost,
+                            List<Integer> recovered, List<Integer> departed) {
+    public TrackerUpdate {
+        tracked = List.copyOf(tracked);
+        born = List.copyOf(born);
+        lost = List.copyOf(lost);
+        recovered = List.copyOf(recovered);
+        departed = List.copyOf(departed);
+    }
+}

@@ -1,0 +1,278 @@
+package org.visitortracker.core.track;
+
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.ColorHistogram;
+import org.visitortracker.core.model.Detection;
+import org.visitortracker.core.model.TrackedObject;
+import org.visitortracker.core.track.internal.GatedAssignment;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * Our tracker: SORT (Bewley et al. 2016) extended.
+ * <ul>
+ *   <li>Per track a constant-velocity {@link KalmanBoxFilter} (Kalman 1960), state [cx, cy, a, h] and rates.</li>
+ *   <li>Stage 1: tracks x detections scored at least {@code high-score}; cost 1 - IoU(predicted, detection)
+ *       + appearance-weight * (1 - histogram correlation) when both histograms exist (soft, never a gate);
+ *       gate IoU >= {@code iou-threshold}; exact assignment (Hungarian, Kuhn 1955).</li>
+ *   <li>Stage 2 (ByteTrack, Zhang et al. 2022): tracks left over x lower-scored detections, IoU only,
+ *       gate {@code low-iou-threshold}; unmatched low-scored detections are dropped, never start tracks.</li>
+ *   <li>Confirmation after {@code min-hits} hits (tentative tracks die at their first miss); confirmed
+ *       tracks coast {@code max-age} frames on the filter's prediction, then are lost: handed to the
+ *       {@link LostVisitorSearch} for {@code search-seconds}, after which they depart.</li>
+ *   <li>A visitor id is given at confirmation, so ids are 1, 2, 3... without gaps.</li>
+ * </ul>
+ * As SORT, the first {@code min-hits} frames of the stream confirm at once, and only tracks updated in the
+ * frame are written (the filtered box).
+ */
+public final class VisitorTracker implements MultiObjectTracker {
+    private static final int HISTORY = 30;
+
+    private final TrackerConfig cfg;
+    private final int maxLostFrames;
+    private final int maxGap;
+    private final LostVisitorSearch search;
+    private final List<Track> active = new ArrayList<>();
+    private final Map<Integer, Track> lostTracks = new LinkedHashMap<>();
+    private final List<TrackedObject> written = new ArrayList<>();
+    private int nextKey = 1;
+    private int nextVisitorId = 1;
+    private int lastFrame = Integer.MIN_VALUE;
+    private int firstFrame = Integer.MIN_VALUE;
+    private AssociationStep pending;
+
+    public VisitorTracker(TrackerConfig cfg, double frameRate) {
+        this(cfg, frameRate, new MotionAppearanceSearch(cfg, frameRate));
+    }
+
+    public VisitorTracker(TrackerConfig cfg, double frameRate, LostVisitorSearch search) {
+        if (!(frameRate > 0)) throw new IllegalArgumentException("frame rate must be > 0, got " + frameRate);
+        this.cfg = cfg;
+        this.maxLostFrames = TrackerConfig.frames(cfg.searchSeconds(), frameRate);
+        this.maxGap = TrackerConfig.frames(cfg.interpolateMaxGapSeconds(), frameRate);
+        this.search = search;
+    }
+
+    private final class Track {
+        final int key;
+        int id;
+        final KalmanBoxFilter kf;
+        int hits;
+        int misses;
+        int lastFrame;
+        int predictedTo;
+        BoundingBox lastBox;
+        double score;
+        ColorHistogram model;
+        final ArrayDeque<TrackedObject> history = new ArrayDeque<>();
+
+        Track(int frame, Detection d, ColorHistogram app) {
+            key = nextKey++;
+            kf = new KalmanBoxFilter(d.box(), cfg.kalmanPositionNoise(), cfg.kalmanVelocityNoise());
+            predictedTo = frame;
+            observe(frame, d, app, false);
+        }
+
+        void observe(int frame, Detection d, ColorHistogram app, boolean filter) {
+            if (filter) kf.update(d.box());
+            hits++;
+            misses = 0;
+            lastFrame = frame;
+            lastBox = d.box();
+            score = d.confidence();
+            if (app != null) model = model == null ? app : model.blend(app, cfg.histogramAlpha());
+            history.addLast(new TrackedObject(frame, id, d.box(), d.confidence()));
+            if (history.size() > HISTORY) history.removeFirst();
+        }
+
+        boolean confirmed() { return id != 0; }
+
+        LostVisitor snapshot() {
+            return new LostVisitor(id, lastBox, kf.vx(), kf.vy(), lastFrame, model, new ArrayList<>(history));
+        }
+    }
+
+    @Override
+    public LostVisitorSearch search() {
+        return search;
+    }
+
+    @Override
+    public AssociationStep associate(int frame, List<Detection> detections, List<ColorHistogram> appearances) {
+        if (pending != null) throw new IllegalStateException("complete() was not called for frame " + pending.frame());
+        if (frame <= lastFrame) throw new IllegalArgumentException("frames must increase: " + frame + " after " + lastFrame);
+        if (appearances != null && appearances.size() != detections.size()) {
+            throw new IllegalArgumentException(appearances.size() + " appearances for " + detections.size() + " detections");
+        }
+        if (firstFrame == Integer.MIN_VALUE) firstFrame = frame;
+        for (Track t : active) {
+            while (t.predictedTo < frame) { t.kf.predict(); t.predictedTo++; }
+            t.misses = frame - t.lastFrame;
+        }
+        List<Integer> high = new ArrayList<>(), low = new ArrayList<>();
+        for (int i = 0; i < detections.size(); i++) {
+            (detections.get(i).confidence() >= cfg.highScore() ? high : low).add(i);
+        }
+        List<AssociationStep.Match> matches = new ArrayList<>();
+        Set<Integer> matchedTracks = new HashSet<>();
+        Set<Integer> matchedDets = new HashSet<>();
+
+        double[][] c1 = new double[active.size()][high.size()];
+        for (int i = 0; i < active.size(); i++) {
+            Track t = active.get(i);
+            BoundingBox p = t.kf.box();
+            for (int j = 0; j < high.size(); j++) {
+                int d = high.get(j);
+                double iou = p.iou(detections.get(d).box());
+                if (iou < cfg.iouThreshold() || iou <= 0) { c1[i][j] = Double.NaN; continue; }
+                double c = 1 - iou;
+                ColorHistogram a = appearances == null ? null : appearances.get(d);
+                if (a != null && t.model != null) c += cfg.appearanceWeight() * (1 - a.correlation(t.model));
+                c1[i][j] = c;
+            }
+        }
+        for (GatedAssignment.Pair p : GatedAssignment.solve(c1)) {
+            Track t = active.get(p.row());
+            int d = high.get(p.col());
+            matches.add(new AssociationStep.Match(t.key, d, p.cost()));
+            matchedTracks.add(t.key);
+            matchedDets.add(d);
+        }
+
+        if (cfg.lowScoreStage() && !low.isEmpty()) {
+            List<Track> rest = new ArrayList<>();
+            for (Track t : active) if (!matchedTracks.contains(t.key)) rest.add(t);
+            double[][] c2 = new double[rest.size()][low.size()];
+            for (int i = 0; i < rest.size(); i++) {
+                BoundingBox p = rest.get(i).kf.box();
+                for (int j = 0; j < low.size(); j++) {
+                    double iou = p.iou(detections.get(low.get(j)).box());
+                    c2[i][j] = iou < cfg.lowIouThreshold() || iou <= 0 ? Double.NaN : 1 - iou;
+                }
+            }
+            for (GatedAssignment.Pair p : GatedAssignment.solve(c2)) {
+                Track t = rest.get(p.row());
+                int d = low.get(p.col());
+                matches.add(new AssociationStep.Match(t.key, d, p.cost()));
+                matchedTracks.add(t.key);
+                matchedDets.add(d);
+            }
+        }
+
+        List<AssociationStep.UnmatchedDetection> unmatched = new ArrayList<>();
+        for (int d : high) {
+            if (!matchedDets.contains(d)) {
+                unmatched.add(new AssociationStep.UnmatchedDetection(d, detections.get(d),
+                        appearances == null ? null : appearances.get(d)));
+            }
+        }
+        List<LostVisitor> newlyLost = new ArrayList<>();
+        for (Track t : active) {
+            if (!matchedTracks.contains(t.key) && t.confirmed() && t.misses > cfg.maxAge()) newlyLost.add(t.snapshot());
+        }
+        pending = new AssociationStep(frame, detections, appearances, matches, unmatched, newlyLost);
+        return pending;
+    }
+
+    @Override
+    public TrackerUpdate complete(AssociationStep step, List<Recovery> recoveries) {
+        if (step == null || step != pending) throw new IllegalStateException("complete() needs the step of the last associate()");
+        pending = null;
+        int frame = step.frame();
+        List<Detection> dets = step.detections();
+        List<ColorHistogram> apps = step.appearances();
+        List<Integer> born = new ArrayList<>(), lost = new ArrayList<>(), recovered = new ArrayList<>(), departed = new ArrayList<>();
+        boolean warmUp = frame < firstFrame + cfg.minHits();
+
+        Map<Integer, Track> byKey = new HashMap<>();
+        for (Track t : active) byKey.put(t.key, t);
+        Set<Integer> matched = new HashSet<>();
+        for (AssociationStep.Match m : step.matches()) {
+            Track t = byKey.get(m.trackKey());
+            t.observe(frame, dets.get(m.detectionIndex()), apps == null ? null : apps.get(m.detectionIndex()), true);
+            matched.add(t.key);
+            if (!t.confirmed() && (t.hits >= cfg.minHits() || warmUp)) confirm(t, born);
+        }
+        Set<Integer> newlyLostIds = new HashSet<>();
+        for (LostVisitor v : step.newlyLost()) newlyLostIds.add(v.id());
+        for (Iterator<Track> it = active.iterator(); it.hasNext(); ) {
+            Track t = it.next();
+            if (matched.contains(t.key)) continue;
+            if (!t.confirmed()) {
+                it.remove();
+            } else if (newlyLostIds.contains(t.id)) {
+                it.remove();
+                lostTracks.put(t.id, t);
+                lost.add(t.id);
+            }
+        }
+
+        Set<Integer> taken = new HashSet<>();
+        Set<Integer> open = new HashSet<>();
+        for (AssociationStep.UnmatchedDetection u : step.unmatched()) open.add(u.index());
+        for (Recovery r : recoveries) {
+            Track t = lostTracks.get(r.visitorId());
+            if (!open.contains(r.detectionIndex())) {
+                throw new IllegalArgumentException("recovery of " + r.visitorId() + " names detection "
+                        + r.detectionIndex() + ", which is not an unmatched detection of frame " + frame);
+            }
+            // A search running in another agent may answer for a visitor that meanwhile departed: ignore it.
+            if (t == null || !taken.add(r.detectionIndex())) continue;
+            Detection d = dets.get(r.detectionIndex());
+            int gap = frame - t.lastFrame;
+            double vx = (d.box().centerX() - t.lastBox.centerX()) / gap;
+            double vy = (d.box().centerY() - t.lastBox.centerY()) / gap;
+            t.kf.reset(d.box(), vx, vy);
+            t.predictedTo = frame;
+            t.observe(frame, d, apps == null ? null : apps.get(r.detectionIndex()), false);
+            lostTracks.remove(t.id);
+            active.add(t);
+            recovered.add(t.id);
+        }
+
+        for (AssociationStep.UnmatchedDetection u : step.unmatched()) {
+            if (taken.contains(u.index())) continue;
+            Track t = new Track(frame, u.detection(), u.appearance());
+            active.add(t);
+            if (warmUp || cfg.minHits() <= 1) confirm(t, born);
+        }
+
+        for (Iterator<Track> it = lostTracks.values().iterator(); it.hasNext(); ) {
+            Track t = it.next();
+            if (frame - t.lastFrame > maxLostFrames) {
+                it.remove();
+                departed.add(t.id);
+            }
+        }
+
+        List<TrackedObject> tracked = new ArrayList<>();
+        for (Track t : active) {
+            if (t.confirmed() && t.lastFrame == frame) tracked.add(new TrackedObject(frame, t.id, t.kf.box(), t.score));
+        }
+        if (cfg.interpolate()) written.addAll(tracked);
+        lastFrame = frame;
+        return new TrackerUpdate(frame, tracked, born, lost, recovered, departed);
+    }
+
+    private void confirm(Track t, List<Integer> born) {
+        t.id = nextVisitorId++;
+        List<TrackedObject> h = new ArrayList<>(t.history);
+        t.history.clear();
+        for (TrackedObject o : h) t.history.addLast(new TrackedObject(o.frame(), t.id, o.box(), o.confidence()));
+        born.add(t.id);
+    }
+
+    @Override
+    public List<TrackedObject> finish() {
+        if (!cfg.interpolate()) return List.of();
+        return GapInterpolator.fill(written, maxGap);
+    }
+}
