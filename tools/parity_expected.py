@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Expected scores for the Java scorer's parity tests, computed by the reference tools themselves.
+
+CLEAR MOT and identity figures come from py-motmetrics 1.4.0, run exactly as its eval_motchallenge app
+runs: gt loaded with min_confidence=1, results loaded as is, compare_to_groundtruth(gt, res, 'iou',
+distth=0.5), MetricsHost.compute_many(..., generate_overall=True) with mm.lap.default_solver.
+HOTA comes from TrackEval's own pipeline: MotChallenge2DBox dataset with BENCHMARK=MOT15 (no class or
+distractor preprocessing, gt rows with conf 0 removed) and metrics.HOTA, sequences combined by TrackEval.
+
+Usage (from the repository root):
+  python3 tools/parity_expected.py --mot-root ../shared/mot15/train \
+      --results src/test/resources/parity/motmetrics --out src/test/resources/parity/motmetrics/expected.json
+
+Every <SEQ>.txt in --results is scored against <mot-root>/<SEQ>/gt/gt.txt.
+"""
+import argparse
+import configparser
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+import numpy as np
+
+# py-motmetrics 1.4.0 calls np.asfarray, removed in NumPy 2.0; this is that function's definition.
+if not hasattr(np, 'asfarray'):
+    np.asfarray = lambda a, dtype=float: np.asarray(a, dtype=dtype)
+
+import motmetrics as mm  # noqa: E402
+import trackeval  # noqa: E402
+
+MM_METRICS = ['num_frames', 'num_objects', 'num_predictions', 'num_unique_objects', 'num_matches',
+              'num_switches', 'num_false_positives', 'num_misses', 'num_detections', 'num_fragmentations',
+              'mostly_tracked', 'partially_tracked', 'mostly_lost', 'num_transfer', 'num_ascend',
+              'num_migrate', 'mota', 'motp', 'precision', 'recall', 'idtp', 'idfp', 'idfn', 'idp', 'idr',
+              'idf1']
+
+
+def py(v):
+    if isinstance(v, (np.integer,)):
+        return int(v)
+    if isinstance(v, (np.floating, float)):
+        return float(v)
+    if isinstance(v, np.ndarray):
+        return [py(x) for x in v.tolist()]
+    return v
+
+
+def run_motmetrics(mot_root, results_dir, seqs):
+    gts = {s: mm.io.loadtxt(os.path.join(mot_root, s, 'gt', 'gt.txt'), fmt='mot15-2D', min_confidence=1) for s in seqs}
+    ts = {s: mm.io.loadtxt(os.path.join(results_dir, s + '.txt'), fmt='mot15-2D') for s in seqs}
+    accs = [mm.utils.compare_to_groundtruth(gts[s], ts[s], 'iou', distth=0.5) for s in seqs]
+    mh = mm.metrics.create()
+    summary = mh.compute_many(accs, names=seqs, metrics=MM_METRICS, generate_overall=True)
+    out = {}
+    for name, row in summary.iterrows():
+        out[name] = {m: py(row[m]) for m in MM_METRICS}
+    return out
+
+
+def run_trackeval(mot_root, results_dir, seqs):
+    work = tempfile.mkdtemp(prefix='parity_te_')
+    try:
+        gt_fol = os.path.join(work, 'gt')
+        trk_fol = os.path.join(work, 'trackers')
+        seq_info = {}
+        for s in seqs:
+            os.makedirs(os.path.join(gt_fol, s, 'gt'))
+            shutil.copy(os.path.join(mot_root, s, 'gt', 'gt.txt'), os.path.join(gt_fol, s, 'gt', 'gt.txt'))
+            shutil.copy(os.path.join(mot_root, s, 'seqinfo.ini'), os.path.join(gt_fol, s, 'seqinfo.ini'))
+            ini = configparser.ConfigParser()
+            ini.read(os.path.join(mot_root, s, 'seqinfo.ini'))
+            seq_info[s] = int(ini['Sequence']['seqLength'])
+        os.makedirs(os.path.join(trk_fol, 'tracker', 'data'))
+        for s in seqs:
+            shutil.copy(os.path.join(results_dir, s + '.txt'), os.path.join(trk_fol, 'tracker', 'data', s + '.txt'))
+        eval_cfg = trackeval.Evaluator.get_default_eval_config()
+        eval_cfg.update({'USE_PARALLEL': False, 'PRINT_RESULTS': False, 'PRINT_CONFIG': False,
+                         'TIME_PROGRESS': False, 'OUTPUT_SUMMARY': False, 'OUTPUT_DETAILED': False,
+                         'PLOT_CURVES': False, 'LOG_ON_ERROR': None, 'DISPLAY_LESS_PROGRESS': True})
+        ds_cfg = trackeval.datasets.MotChallenge2DBox.get_default_dataset_config()
+        ds_cfg.update({'GT_FOLDER': gt_fol, 'TRACKERS_FOLDER': trk_fol, 'OUTPUT_FOLDER': os.path.join(work, 'out'),
+                       'TRACKERS_TO_EVAL': ['tracker'], 'BENCHMARK': 'MOT15', 'SPLIT_TO_EVAL': 'train',
+                       'SKIP_SPLIT_FOL': True, 'SEQ_INFO': seq_info, 'PRINT_CONFIG': False})
+        evaluator = trackeval.Evaluator(eval_cfg)
+        res, _ = evaluator.evaluate([trackeval.datasets.MotChallenge2DBox(ds_cfg)],
+                                    [trackeval.metrics.HOTA({'PRINT_CONFIG': False})])
+        per_seq = res['MotChallenge2DBox']['tracker']
+        out = {}
+        for s, r in per_seq.items():
+            h = r['pedestrian']['HOTA']
+            name = 'OVERALL' if s == 'COMBINED_SEQ' else s
+            out[name] = {
+                'HOTA': float(np.mean(h['HOTA'])), 'DetA': float(np.mean(h['DetA'])),
+                'AssA': float(np.mean(h['AssA'])), 'LocA': float(np.mean(h['LocA'])),
+                'alphas': py(trackeval.metrics.HOTA().array_labels),
+                'HOTA_TP': py(h['HOTA_TP']), 'HOTA_FN': py(h['HOTA_FN']), 'HOTA_FP': py(h['HOTA_FP']),
+                'HOTA_per_alpha': py(h['HOTA']), 'DetA_per_alpha': py(h['DetA']),
+                'AssA_per_alpha': py(h['AssA']), 'LocA_per_alpha': py(h['LocA']),
+            }
+        return out
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--mot-root', required=True)
+    ap.add_argument('--results', required=True)
+    ap.add_argument('--out', required=True)
+    a = ap.parse_args()
+    seqs = sorted(f[:-4] for f in os.listdir(a.results)
+                  if f.endswith('.txt') and os.path.isfile(os.path.join(a.mot_root, f[:-4], 'gt', 'gt.txt')))
+    if not seqs:
+        sys.exit('no result file with a matching gt in ' + a.results)
+    mmres = run_motmetrics(a.mot_root, a.results, seqs)
+    teres = run_trackeval(a.mot_root, a.results, seqs)
+    doc = {
+        'tools': {'motmetrics': mm.__version__, 'motmetrics_lap_solver': mm.lap.default_solver,
+                  'trackeval': getattr(trackeval, '__version__', 'unknown'), 'numpy': np.__version__},
+        'sequences': seqs,
+        'results': {name: {'motmetrics': mmres[name], 'trackeval_hota': teres[name]} for name in seqs + ['OVERALL']},
+    }
+    with open(a.out, 'w') as f:
+        json.dump(doc, f, indent=1, sort_keys=True)
+        f.write('\n')
+
+
+if __name__ == '__main__':
+    main()
