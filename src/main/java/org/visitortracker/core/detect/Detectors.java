@@ -1,0 +1,116 @@
+package org.visitortracker.core.detect;
+
+import org.opencv.core.Mat;
+import org.visitortracker.core.geometry.Calibration;
+import org.visitortracker.core.geometry.PersonSizeModel;
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.Detection;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+
+/** Builds the configured {@link PersonDetector}. */
+public final class Detectors {
+    private Detectors() {}
+
+    /**
+     * @param calibration ground-plane calibration; required by {@code ground-plane} and {@code fusion}, which
+     *                    cannot judge a person's size without it
+     */
+    public static PersonDetector create(DetectorConfig cfg, Calibration calibration) {
+        if (cfg.method() != DetectorConfig.Method.CONTOUR && calibration == null) {
+            throw new IllegalArgumentException("detector.method " + cfg.method().name().toLowerCase().replace('_', '-')
+                    + " needs a ground-plane calibration (geometry.calibration); use detector.method=contour without one");
+        }
+        return switch (cfg.method()) {
+            case CONTOUR -> new Contour(cfg);
+            case GROUND_PLANE -> new GroundPlane(cfg, calibration.personSize(), false);
+            case FUSION -> new GroundPlane(cfg, calibration.personSize(), true);
+        };
+    }
+
+    /** The paper's detector: MOG2 mask, one box per outer contour. */
+    static final class Contour implements PersonDetector {
+        private final BackgroundModel bg;
+        private final ContourDetector contours;
+        private Mat mask;
+
+        Contour(DetectorConfig cfg) {
+            bg = new BackgroundModel(cfg);
+            contours = new ContourDetector(cfg);
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr) {
+            mask = bg.apply(frameBgr);
+            return bg.hasMotion() ? contours.detect(frame, mask) : List.of();
+        }
+        @Override public Mat lastMask() { return mask; }
+        @Override public double motionFraction() { return bg.motionFraction(); }
+        @Override public void close() { bg.close(); }
+    }
+
+    /** MOG2 blobs interpreted with the person-size prior, optionally fused with HOG run on the moving regions. */
+    static final class GroundPlane implements PersonDetector {
+        private final DetectorConfig cfg;
+        private final BackgroundModel bg;
+        private final GroundPlaneBlobDetector blobs;
+        private final HogRegionDetector hog;
+        private Mat mask;
+
+        GroundPlane(DetectorConfig cfg, PersonSizeModel size, boolean withHog) {
+            this.cfg = cfg;
+            bg = new BackgroundModel(cfg);
+            blobs = new GroundPlaneBlobDetector(cfg, size);
+            hog = withHog ? new HogRegionDetector(cfg, size) : null;
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr) {
+            mask = bg.apply(frameBgr);
+            if (!bg.hasMotion()) return List.of();
+            List<Detection> fromBlobs = blobs.detect(frame, mask);
+            if (hog == null) return fromBlobs;
+            List<BoundingBox> regions = new ArrayList<>();
+            for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
+            List<Detection> fromHog = hog.detect(frame, frameBgr, regions);
+            return fuse(fromBlobs, fromHog, cfg.nmsIou());
+        }
+
+        @Override public Mat lastMask() { return mask; }
+        @Override public double motionFraction() { return bg.motionFraction(); }
+        @Override public void close() {
+            bg.close();
+            if (hog != null) hog.close();
+        }
+    }
+
+    /**
+     * HOG boxes are kept after non-maximum suppression; a blob box is added where no HOG box covers it (a
+     * person HOG missed: occluded, cut by the border). Confidence: HOG boxes 0.5 + score/2 capped at 1,
+     * blob boxes their foreground fill / 2, so a tracker can prefer HOG-confirmed people.
+     */
+    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou) {
+        List<Detection> h = nms(hog, nmsIou);
+        List<Detection> out = new ArrayList<>();
+        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + d.confidence() / 2)));
+        for (Detection b : blobs) {
+            boolean covered = false;
+            for (Detection d : h) if (d.box().iou(b.box()) > nmsIou) { covered = true; break; }
+            if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() / 2));
+        }
+        return out;
+    }
+
+    /** Greedy non-maximum suppression by confidence. */
+    static List<Detection> nms(List<Detection> in, double iou) {
+        List<Detection> sorted = new ArrayList<>(in);
+        sorted.sort(Comparator.comparingDouble(Detection::confidence).reversed());
+        List<Detection> keep = new ArrayList<>();
+        for (Detection d : sorted) {
+            boolean ok = true;
+            for (Detection k : keep) if (k.box().iou(d.box()) > iou) { ok = false; break; }
+            if (ok) keep.add(d);
+        }
+        return keep;
+    }
+}

@@ -1,0 +1,109 @@
+package org.visitortracker.core.detect;
+
+import org.opencv.core.Mat;
+import org.opencv.videoio.VideoCapture;
+import org.opencv.videoio.Videoio;
+import org.visitortracker.config.Settings;
+import org.visitortracker.core.geometry.Calibration;
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.Detection;
+import org.visitortracker.cv.OpenCv;
+import org.visitortracker.mot.MotFile;
+import org.visitortracker.mot.MotRow;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
+
+/**
+ * Runs a detector over a video, writes MOT det.txt and prints precision / recall at IoU 0.5 against a gt.txt
+ * (rows with conf 0 ignored: detections matching them count neither way) and frames per second.
+ * Matching per frame is greedy by IoU, the usual detection-benchmark convention.
+ * <p>Usage: {@code DetectionBenchmark <video> <gt.txt|-> <calibration|-> <out det.txt> [key=value ...]}
+ * where the keys are {@code detector.*} settings, plus {@code bench.frames=N} to stop early.
+ */
+public final class DetectionBenchmark {
+    public static void main(String[] args) throws IOException {
+        if (args.length < 4) {
+            System.err.println("usage: DetectionBenchmark <video> <gt.txt|-> <calibration|-> <out det.txt> [key=value ...]");
+            System.exit(2);
+        }
+        OpenCv.load();
+        Settings s = Settings.empty();
+        for (int i = 4; i < args.length; i++) {
+            int eq = args[i].indexOf('=');
+            s = s.with(args[i].substring(0, eq), args[i].substring(eq + 1));
+        }
+        int maxFrames = s.getInt("bench.frames", Integer.MAX_VALUE, 1, Integer.MAX_VALUE);
+        DetectorConfig cfg = DetectorConfig.from(s);
+        Calibration cal = args[2].equals("-") ? null : Calibration.load(Path.of(args[2]));
+        List<Detection> all = new ArrayList<>();
+        VideoCapture cap = new VideoCapture(args[0], Videoio.CAP_FFMPEG);
+        if (!cap.isOpened()) throw new IllegalArgumentException("cannot open " + args[0]);
+        Mat frame = new Mat();
+        long detectNs = 0, t0 = System.nanoTime();
+        int n = 0;
+        try (PersonDetector det = Detectors.create(cfg, cal)) {
+            while (n < maxFrames && cap.read(frame) && !frame.empty()) {
+                n++;
+                long a = System.nanoTime();
+                all.addAll(det.detect(n, frame));
+                detectNs += System.nanoTime() - a;
+            }
+        }
+        double total = (System.nanoTime() - t0) / 1e9;
+        cap.release();
+        Path out = Path.of(args[3]);
+        if (out.getParent() != null) Files.createDirectories(out.getParent());
+        try (BufferedWriter w = Files.newBufferedWriter(out)) {
+            for (Detection d : all) {
+                BoundingBox b = d.box();
+                w.write(String.format(Locale.ROOT, "%d,-1,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1%n", d.frame(), b.x(), b.y(), b.width(), b.height(), d.confidence()));
+            }
+        }
+        System.out.printf(Locale.ROOT, "method=%s frames=%d detections=%d detect-fps=%.1f end-to-end-fps=%.1f%n",
+                cfg.method(), n, all.size(), n / (detectNs / 1e9), n / total);
+        if (!args[1].equals("-")) {
+            double[] pr = precisionRecall(MotFile.read(Path.of(args[1])), all, n, 0.5);
+            System.out.printf(Locale.ROOT, "precision=%.3f recall=%.3f tp=%d fp=%d fn=%d%n", pr[0], pr[1], (int) pr[2], (int) pr[3], (int) pr[4]);
+        }
+    }
+
+    /** {precision, recall, tp, fp, fn} over frames 1..lastFrame. */
+    public static double[] precisionRecall(List<MotRow> gt, List<Detection> dets, int lastFrame, double iou) {
+        Map<Integer, List<MotRow>> g = new TreeMap<>();
+        for (MotRow r : gt) if (r.frame() <= lastFrame) g.computeIfAbsent(r.frame(), k -> new ArrayList<>()).add(r);
+        Map<Integer, List<Detection>> d = new TreeMap<>();
+        for (Detection x : dets) d.computeIfAbsent(x.frame(), k -> new ArrayList<>()).add(x);
+        long tp = 0, fp = 0, fn = 0;
+        for (int f = 1; f <= lastFrame; f++) {
+            List<MotRow> gs = g.getOrDefault(f, List.of());
+            List<Detection> ds = d.getOrDefault(f, List.of());
+            record Pair(int gi, int di, double iou) {}
+            List<Pair> pairs = new ArrayList<>();
+            for (int i = 0; i < gs.size(); i++)
+                for (int j = 0; j < ds.size(); j++) {
+                    double v = gs.get(i).box().iou(ds.get(j).box());
+                    if (v >= iou) pairs.add(new Pair(i, j, v));
+                }
+            pairs.sort(Comparator.comparingDouble(Pair::iou).reversed());
+            boolean[] gUsed = new boolean[gs.size()], dUsed = new boolean[ds.size()];
+            for (Pair p : pairs) {
+                if (gUsed[p.gi] || dUsed[p.di]) continue;
+                gUsed[p.gi] = true;
+                dUsed[p.di] = true;
+                if (gs.get(p.gi).conf() != 0) tp++;
+            }
+            for (int i = 0; i < gs.size(); i++) if (!gUsed[i] && gs.get(i).conf() != 0) fn++;
+            for (int j = 0; j < ds.size(); j++) if (!dUsed[j]) fp++;
+        }
+        return new double[]{tp / (double) Math.max(1, tp + fp), tp / (double) Math.max(1, tp + fn), tp, fp, fn};
+    }
+}
