@@ -27,6 +27,8 @@ import org.visitortracker.config.Settings;
  * @param hogMargin         HOG: crop margin around a moving region, in expected person widths
  * @param hogMinConfirm     fusion: HOG score above which a HOG box stands without a matching blob
  * @param nmsIou            fusion: boxes overlapping more than this are one person
+ * @param coverage          fusion: a blob box covered this much by HOG boxes is already explained by them
+ * @param minFill           ground-plane: boxes with less foreground than this fraction are dropped
  */
 public record DetectorConfig(
         Method method,
@@ -48,7 +50,9 @@ public record DetectorConfig(
         double hogPersonHeight,
         double hogMargin,
         double hogMinConfirm,
-        double nmsIou) {
+        double nmsIou,
+        double coverage,
+        double minFill) {
 
     public enum Method { CONTOUR, GROUND_PLANE, FUSION }
 
@@ -76,6 +80,8 @@ public record DetectorConfig(
         check("hog.margin", hogMargin, 0, 5);
         check("fusion.minHogScore", hogMinConfirm, -5, 10);
         check("fusion.nmsIou", nmsIou, 0.05, 1);
+        check("fusion.coverage", coverage, 0, 1);
+        check("blob.minFill", minFill, 0, 1);
     }
 
     private static void check(String key, double v, double min, double max) {
@@ -107,12 +113,14 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "hog.personHeight", 96, 48, 128),
                 s.getDouble(PREFIX + "hog.margin", 0.5, 0, 5),
                 s.getDouble(PREFIX + "fusion.minHogScore", 1.0, -5, 10),
-                s.getDouble(PREFIX + "fusion.nmsIou", 0.4, 0.05, 1));
+                s.getDouble(PREFIX + "fusion.nmsIou", 0.4, 0.05, 1),
+                s.getDouble(PREFIX + "fusion.coverage", 0.5, 0, 1),
+                s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1));
     }
 
     public DetectorConfig withMethod(Method m) {
         return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogMargin, hogMinConfirm, nmsIou);
+                hogHitThreshold, hogPersonHeight, hogMargin, hogMinConfirm, nmsIou, coverage, minFill);
     }
 }

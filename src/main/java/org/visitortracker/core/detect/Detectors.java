@@ -25,8 +25,8 @@ public final class Detectors {
         }
         return switch (cfg.method()) {
             case CONTOUR -> new Contour(cfg);
-            case GROUND_PLANE -> new GroundPlane(cfg, calibration.personSize(), false);
-            case FUSION -> new GroundPlane(cfg, calibration.personSize(), true);
+            case GROUND_PLANE -> new GroundPlane(cfg, calibration, false);
+            case FUSION -> new GroundPlane(cfg, calibration, true);
         };
     }
 
@@ -56,10 +56,13 @@ public final class Detectors {
         private final BackgroundModel bg;
         private final GroundPlaneBlobDetector blobs;
         private final HogRegionDetector hog;
+        private final Calibration cal;
         private Mat mask;
 
-        GroundPlane(DetectorConfig cfg, PersonSizeModel size, boolean withHog) {
+        GroundPlane(DetectorConfig cfg, Calibration cal, boolean withHog) {
             this.cfg = cfg;
+            this.cal = cal;
+            PersonSizeModel size = cal.personSize();
             bg = new BackgroundModel(cfg);
             blobs = new GroundPlaneBlobDetector(cfg, size);
             hog = withHog ? new HogRegionDetector(cfg, size) : null;
@@ -68,12 +71,24 @@ public final class Detectors {
         @Override public List<Detection> detect(int frame, Mat frameBgr) {
             mask = bg.apply(frameBgr);
             if (!bg.hasMotion()) return List.of();
-            List<Detection> fromBlobs = blobs.detect(frame, mask);
-            if (hog == null) return fromBlobs;
-            List<BoundingBox> regions = new ArrayList<>();
-            for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
-            List<Detection> fromHog = hog.detect(frame, frameBgr, regions);
-            return fuse(fromBlobs, fromHog, cfg.nmsIou());
+            List<Detection> fromBlobs = new ArrayList<>();
+            for (Detection d : blobs.detect(frame, mask)) if (d.confidence() >= cfg.minFill()) fromBlobs.add(d);
+            List<Detection> found;
+            if (hog == null) {
+                found = fromBlobs;
+            } else {
+                List<BoundingBox> regions = new ArrayList<>();
+                for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
+                List<Detection> fromHog = new ArrayList<>();
+                // a weak HOG window must stand on moving pixels; a strong one stands alone (a visitor who stopped)
+                for (Detection d : hog.detect(frame, frameBgr, regions)) {
+                    if (d.confidence() >= cfg.hogMinConfirm() || blobs.fill(d.box()) >= cfg.minFill()) fromHog.add(d);
+                }
+                found = fuse(fromBlobs, fromHog, cfg.nmsIou(), cfg.coverage());
+            }
+            List<Detection> out = new ArrayList<>(found.size());
+            for (Detection d : found) if (cal.inRegion(d.box().footX(), d.box().footY())) out.add(d);
+            return out;
         }
 
         @Override public Mat lastMask() { return mask; }
@@ -85,17 +100,23 @@ public final class Detectors {
     }
 
     /**
-     * HOG boxes are kept after non-maximum suppression; a blob box is added where no HOG box covers it (a
-     * person HOG missed: occluded, cut by the border). Confidence: HOG boxes 0.5 + score/2 capped at 1,
+     * HOG boxes are kept after non-maximum suppression; a blob box is added where HOG boxes cover less than
+     * {@code coverage} of it and none overlaps it by more than {@code nmsIou} (a person HOG missed: occluded,
+     * cut by the border, a colour too close to the pavement's for gradients). Confidence: HOG boxes 0.5 + score/2 capped at 1,
      * blob boxes their foreground fill / 2, so a tracker can prefer HOG-confirmed people.
      */
-    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou) {
+    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage) {
         List<Detection> h = nms(hog, nmsIou);
         List<Detection> out = new ArrayList<>();
         for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + d.confidence() / 2)));
         for (Detection b : blobs) {
             boolean covered = false;
-            for (Detection d : h) if (d.box().iou(b.box()) > nmsIou) { covered = true; break; }
+            double inter = 0;
+            for (Detection d : h) {
+                if (d.box().iou(b.box()) > nmsIou) { covered = true; break; }
+                inter += d.box().intersection(b.box());
+            }
+            covered |= inter >= coverage * b.box().area();
             if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() / 2));
         }
         return out;

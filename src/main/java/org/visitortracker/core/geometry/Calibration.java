@@ -21,9 +21,16 @@ import java.util.TreeMap;
  * homography = h11, h12, h13, h21, h22, h23, h31, h32, h33
  * person.heightMetres = 1.7     # effective box height, see PersonSizeModel
  * person.widthMetres = 0.6
+ * # optional monitored area: a ground polygon x1, y1, x2, y2, ... (metres), 3 or more corners
+ * region = 0, 0, 20, 0, 20, 15, 0, 15
  * </pre>
  */
-public record Calibration(Homography homography, PersonSizeModel personSize, String source) {
+public record Calibration(Homography homography, PersonSizeModel personSize, GroundRegion region, String source) {
+
+    /** Whether an image foot point is inside the monitored ground region (everywhere when none is set). */
+    public boolean inRegion(double footX, double footY) {
+        return region == null || region.contains(homography.toGround(footX, footY));
+    }
 
     public static final double DEFAULT_HEIGHT_M = 1.7;
     public static final double DEFAULT_WIDTH_M = 0.6;
@@ -83,7 +90,17 @@ public record Calibration(Homography homography, PersonSizeModel personSize, Str
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(where + ": " + e.getMessage());
         }
-        return new Calibration(h, size, p.getProperty("source", where));
+        GroundRegion region = null;
+        String rg = p.getProperty("region");
+        if (rg != null && !rg.isBlank()) {
+            int count = rg.strip().split("\\s*[,\\s]\\s*").length;
+            if (count % 2 != 0 || count < 6) throw new IllegalArgumentException(where + ": region: expected 3 or more x, y pairs, got " + count + " numbers");
+            double[] v = numbers(rg, where, "region", count);
+            List<Point2> poly = new ArrayList<>();
+            for (int i = 0; i < v.length; i += 2) poly.add(new Point2(v[i], v[i + 1]));
+            region = new GroundRegion(poly);
+        }
+        return new Calibration(h, size, region, p.getProperty("source", where));
     }
 
     private static double number(Properties p, String key, double def, String where) {

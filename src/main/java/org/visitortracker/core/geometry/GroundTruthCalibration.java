@@ -23,6 +23,9 @@ import java.util.Locale;
 public final class GroundTruthCalibration {
     private GroundTruthCalibration() {}
 
+    /** Slack around the annotated area: half a stride, so people stepping on its edge are still counted. */
+    static final double REGION_MARGIN_M = 0.5;
+
     public record Fit(Calibration calibration, double rmsGroundMetres, double medianHeightError, double medianWidthError, int samples) {}
 
     public static Fit fit(List<MotRow> rows) {
@@ -35,6 +38,14 @@ public final class GroundTruthCalibration {
             boxes.add(r.box());
         }
         Homography h = Homography.fit(img, gnd);
+        double minX = Double.MAX_VALUE, maxX = -Double.MAX_VALUE, minY = Double.MAX_VALUE, maxY = -Double.MAX_VALUE;
+        for (Point2 g : gnd) {
+            minX = Math.min(minX, g.x()); maxX = Math.max(maxX, g.x());
+            minY = Math.min(minY, g.y()); maxY = Math.max(maxY, g.y());
+        }
+        double m = REGION_MARGIN_M;
+        GroundRegion region = new GroundRegion(List.of(new Point2(minX - m, minY - m), new Point2(maxX + m, minY - m),
+                new Point2(maxX + m, maxY + m), new Point2(minX - m, maxY + m)));
         PersonSizeModel size = PersonSizeModel.fit(h, boxes);
         double[] he = new double[boxes.size()], we = new double[boxes.size()];
         for (int i = 0; i < boxes.size(); i++) {
@@ -44,7 +55,7 @@ public final class GroundTruthCalibration {
         }
         Arrays.sort(he);
         Arrays.sort(we);
-        return new Fit(new Calibration(h, size, "fitted"), h.rmsGroundError(img, gnd), he[he.length / 2], we[we.length / 2], boxes.size());
+        return new Fit(new Calibration(h, size, region, "fitted"), h.rmsGroundError(img, gnd), he[he.length / 2], we[we.length / 2], boxes.size());
     }
 
     public static String toProperties(Fit f, String gtName) {
@@ -61,8 +72,20 @@ public final class GroundTruthCalibration {
                 # effective person box size in ground metres across the line of sight (medians over the gt boxes)
                 person.heightMetres = %.4f
                 person.widthMetres = %.4f
+                # monitored area (ground metres): the extent of the annotated (conf 1) gt positions plus %.1f m;
+                # the gt marks people beyond it as 'ignore' (conf 0), so it is the benchmark's area of interest
+                region = %s
                 """, gtName, f.samples(), f.rmsGroundMetres(), f.medianHeightError(), f.medianWidthError(), gtName,
-                c.homography().format(), c.personSize().heightMetres(), c.personSize().widthMetres());
+                c.homography().format(), c.personSize().heightMetres(), c.personSize().widthMetres(), REGION_MARGIN_M, formatRegion(c.region()));
+    }
+
+    static String formatRegion(GroundRegion r) {
+        StringBuilder sb = new StringBuilder();
+        for (Point2 p : r.polygon()) {
+            if (sb.length() > 0) sb.append(", ");
+            sb.append(String.format(Locale.ROOT, "%.3f, %.3f", p.x(), p.y()));
+        }
+        return sb.toString();
     }
 
     public static void main(String[] args) {

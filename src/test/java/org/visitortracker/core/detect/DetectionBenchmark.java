@@ -45,6 +45,10 @@ public final class DetectionBenchmark {
         DetectorConfig cfg = DetectorConfig.from(s);
         Calibration cal = args[2].equals("-") ? null : Calibration.load(Path.of(args[2]));
         List<Detection> all = new ArrayList<>();
+        java.util.Set<Integer> dump = new java.util.HashSet<>();
+        for (String f : s.getString("bench.dump", "").split(",")) if (!f.isBlank()) dump.add(Integer.parseInt(f.strip()));
+        List<MotRow> gtRows = args[1].equals("-") ? List.of() : MotFile.read(Path.of(args[1]));
+        Path out = Path.of(args[3]);
         VideoCapture cap = new VideoCapture(args[0], Videoio.CAP_FFMPEG);
         if (!cap.isOpened()) throw new IllegalArgumentException("cannot open " + args[0]);
         Mat frame = new Mat();
@@ -54,13 +58,14 @@ public final class DetectionBenchmark {
             while (n < maxFrames && cap.read(frame) && !frame.empty()) {
                 n++;
                 long a = System.nanoTime();
-                all.addAll(det.detect(n, frame));
+                List<Detection> found = det.detect(n, frame);
                 detectNs += System.nanoTime() - a;
+                all.addAll(found);
+                if (dump.contains(n)) dump(frame, det.lastMask(), found, gtRows, n, out);
             }
         }
         double total = (System.nanoTime() - t0) / 1e9;
         cap.release();
-        Path out = Path.of(args[3]);
         if (out.getParent() != null) Files.createDirectories(out.getParent());
         try (BufferedWriter w = Files.newBufferedWriter(out)) {
             for (Detection d : all) {
@@ -74,6 +79,24 @@ public final class DetectionBenchmark {
             double[] pr = precisionRecall(MotFile.read(Path.of(args[1])), all, n, 0.5);
             System.out.printf(Locale.ROOT, "precision=%.3f recall=%.3f tp=%d fp=%d fn=%d%n", pr[0], pr[1], (int) pr[2], (int) pr[3], (int) pr[4]);
         }
+    }
+
+    /** Debug picture: gt green, detections red (thickness by confidence), mask in the blue channel. */
+    private static void dump(Mat frame, Mat mask, List<Detection> dets, List<MotRow> gt, int n, Path out) {
+        Mat img = frame.clone();
+        if (mask != null) {
+            List<Mat> ch = new ArrayList<>();
+            org.opencv.core.Core.split(img, ch);
+            org.opencv.core.Core.max(ch.get(0), mask, ch.get(0));
+            org.opencv.core.Core.merge(ch, img);
+        }
+        for (MotRow r : gt) if (r.frame() == n) rect(img, r.box(), new org.opencv.core.Scalar(0, 255, 0), 1);
+        for (Detection d : dets) rect(img, d.box(), new org.opencv.core.Scalar(0, 0, 255), d.confidence() > 0.5 ? 2 : 1);
+        org.opencv.imgcodecs.Imgcodecs.imwrite(out.resolveSibling("frame-" + n + ".png").toString(), img);
+    }
+
+    private static void rect(Mat img, BoundingBox b, org.opencv.core.Scalar c, int t) {
+        org.opencv.imgproc.Imgproc.rectangle(img, new org.opencv.core.Point(b.x(), b.y()), new org.opencv.core.Point(b.right(), b.bottom()), c, t);
     }
 
     /** {precision, recall, tp, fp, fn} over frames 1..lastFrame. */
