@@ -1,0 +1,214 @@
+package org.visitortracker.cli;
+
+import com.fasterxml.jackson.databind.SerializationFeature;
+import org.visitortracker.agents.AclCodec;
+import org.visitortracker.config.ConfigException;
+import org.visitortracker.config.Settings;
+import org.visitortracker.mot.MotFormatException;
+import org.visitortracker.pipeline.ConfiguredPipeline;
+import org.visitortracker.pipeline.RunContext;
+import org.visitortracker.pipeline.RunSpec;
+import org.visitortracker.pipeline.SingleThreadRunner;
+import org.visitortracker.platform.Platform;
+import org.visitortracker.platform.PlatformConfig;
+import org.visitortracker.store.VisitorStore;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.ExecutionException;
+
+/** {@code visitor-tracker run}: the tracker's agents on a video, an image folder, a camera or a det.txt. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = "Track the visitors of a video, image folder or camera with the JADE agents.")
+public final class RunCommand implements java.util.concurrent.Callable<Integer> {
+    static final String DEMO_VIDEO = "data/vtest.avi";
+
+    @Option(names = "--source", paramLabel = "FILE|DIR|URL",
+            description = "Video file, image folder (sorted by name) or camera URL (HTTP MJPEG, RTSP). Default: the demo video " + DEMO_VIDEO + ".")
+    String source;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output folder. Default: out/<name>/.")
+    Path out;
+
+    @Option(names = "--config", paramLabel = "FILE", description = "Configuration. Default: ./agents.properties when present.")
+    Path config;
+
+    @Option(names = "--set", paramLabel = "KEY=VALUE", description = "Override one configuration key (repeatable).")
+    Map<String, String> overrides = new LinkedHashMap<>();
+
+    @Option(names = "--gui", description = "Open JADE's RMA and the Sniffer watching the tracker's agents.")
+    boolean gui;
+
+    @Option(names = "--keep-open", description = "With --gui: keep the platform and its windows open after the run until Ctrl-C.")
+    boolean keepOpen;
+
+    @Option(names = "--detections", paramLabel = "det.txt", description = "MOTChallenge detections replace background subtraction.")
+    Path detections;
+
+    @Option(names = "--seqinfo", paramLabel = "seqinfo.ini", description = "Frame rate, size and length (needed with --detections and no --source).")
+    Path seqinfo;
+
+    @Option(names = "--sequence-name", paramLabel = "NAME", description = "Name of the results file <NAME>.txt. Default: the source's base name.")
+    String sequenceName;
+
+    @Option(names = "--max-frames", paramLabel = "N", description = "Stop after N frames.")
+    int maxFrames;
+
+    @Option(names = "--no-agents", description = "Run the same core in one thread, without agents (the paper's 'without MAS').")
+    boolean noAgents;
+
+    @Option(names = "--verbose", description = "Let JADE and OpenCV log at INFO.")
+    boolean verbose;
+
+    @Override
+    public Integer call() {
+        Platform.quietLogging(verbose);
+        PrintStream err = System.err;
+        ConfiguredPipeline pipeline;
+        PlatformConfig platformCfg;
+        Path outDir;
+        Settings settings;
+        try {
+            if (maxFrames < 0) throw new IllegalArgumentException("--max-frames must be >= 0");
+            settings = loadSettings();
+            String src = source;
+            if (src == null && detections == null) {
+                src = DEMO_VIDEO;
+                if (!Files.isRegularFile(Path.of(src))) {
+                    throw new IllegalArgumentException("demo video " + DEMO_VIDEO + " is missing: run bin/setup");
+                }
+            }
+            pipeline = new ConfiguredPipeline(new RunSpec(src, detections, seqinfo, sequenceName, maxFrames), settings);
+            platformCfg = PlatformConfig.from(settings);
+            if (!settings.unknownKeys().isEmpty()) {
+                throw new ConfigException(settings.unknownKeys().iterator().next(), "unknown key (check agents.properties for the keys there are)");
+            }
+            outDir = out != null ? out : Path.of("out", pipeline.sequenceName());
+            Files.createDirectories(outDir);
+        } catch (IllegalArgumentException | MotFormatException | UncheckedIOException | IOException e) {
+            err.println("visitor-tracker: " + e.getMessage());
+            return 2;
+        }
+
+        Path results = outDir.resolve(pipeline.sequenceName() + ".txt");
+        Progress progress = new Progress(err, pipeline.maxFrames());
+        String mode = noAgents ? "single-thread" : "agents";
+        long t0 = System.nanoTime();
+        Map<String, Map<String, Object>> roles = Map.of();
+        String status = "finished", message = null;
+        int code = 0;
+        try (VisitorStore store = VisitorStore.open(outDir, String.valueOf(source == null ? DEMO_VIDEO : source),
+                pipeline.sequenceName(), pipeline.describe())) {
+            RunContext ctx = new RunContext(pipeline, store, results, progress::update);
+            try {
+                if (noAgents) {
+                    roles = SingleThreadRunner.run(ctx);
+                } else {
+                    roles = runAgents(ctx, platformCfg);
+                }
+            } catch (RuntimeException | ExecutionException e) {
+                Throwable c = e instanceof ExecutionException && e.getCause() != null ? e.getCause() : e;
+                status = "failed";
+                message = c.getMessage() == null ? c.toString() : c.getMessage();
+                code = 1;
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                status = "failed";
+                message = "interrupted";
+                code = 1;
+            }
+            progress.finish();
+            double seconds = (System.nanoTime() - t0) / 1e9;
+            Map<String, Object> summary = RunSummary.of(status, mode, pipeline.sequenceName(), seconds, roles, message);
+            store.finishRun(code == 0, RunSummary.intOf(roles, "vt-motion-detection", "frames"), message);
+            writeJson(outDir.resolve("summary.json"), summary);
+            if (code == 0) {
+                err.printf(Locale.ROOT, "%s: %d frames in %.1f s (%.1f fps, %s), %d visitors registered, at most %d present, %d speed alarms; results %s%n",
+                        pipeline.sequenceName(), summary.get("frames"), seconds, summary.get("fps"), mode,
+                        summary.get("visitors_total"), summary.get("visitors_present_max"), summary.get("speed_alarms"), results);
+            } else {
+                err.println("visitor-tracker: run failed: " + message);
+            }
+        } catch (IllegalStateException e) {
+            err.println("visitor-tracker: " + e.getMessage());
+            return 1;
+        }
+        return code;
+    }
+
+    private Map<String, Map<String, Object>> runAgents(RunContext ctx, PlatformConfig cfg) throws ExecutionException, InterruptedException {
+        Platform platform = Platform.start(cfg);
+        try {
+            if (gui) platform.startGui();
+            platform.startTracker(ctx);
+            Map<String, Map<String, Object>> roles = ctx.done().get();
+            if (gui && keepOpen) {
+                System.err.println("visitor-tracker: run finished; the platform stays open (Ctrl-C to quit)");
+                Thread.currentThread().join();
+            }
+            return roles;
+        } finally {
+            platform.close();
+        }
+    }
+
+    private Settings loadSettings() {
+        Path file = config;
+        if (file == null && Files.isRegularFile(Path.of("agents.properties"))) file = Path.of("agents.properties");
+        if (file != null && !Files.isRegularFile(file)) throw new IllegalArgumentException("config file not found: " + file);
+        Settings s = file == null ? Settings.empty() : Settings.load(file);
+        for (Map.Entry<String, String> e : overrides.entrySet()) s = s.with(e.getKey(), e.getValue());
+        return s;
+    }
+
+    static void writeJson(Path file, Object value) {
+        try {
+            AclCodec.JSON.writer().with(SerializationFeature.INDENT_OUTPUT).writeValue(file.toFile(), value);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write " + file + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** The progress line: frame, fps, visitors present; redrawn in place on a terminal, a line every 100 frames otherwise. */
+    static final class Progress {
+        private final PrintStream out;
+        private final int total;
+        private final boolean terminal = System.console() != null;
+        private final long start = System.nanoTime();
+        private long lastDraw;
+        private boolean drawn;
+
+        Progress(PrintStream out, int total) {
+            this.out = out;
+            this.total = total;
+        }
+
+        synchronized void update(RunContext.Progress p) {
+            long now = System.nanoTime();
+            boolean due = terminal ? now - lastDraw > 250_000_000L : p.frame() % 100 == 0;
+            if (!due) return;
+            lastDraw = now;
+            double fps = p.frame() / Math.max(1e-9, (now - start) / 1e9);
+            String line = String.format(Locale.ROOT, "frame %d%s  %.1f fps  %d present  %d registered",
+                    p.frame(), total > 0 ? "/" + total : "", fps, p.present(), p.visitorsTotal());
+            if (terminal) {
+                out.print("\r" + line + "   ");
+                drawn = true;
+            } else {
+                out.println(line);
+            }
+        }
+
+        synchronized void finish() {
+            if (drawn) out.println();
+        }
+    }
+}

@@ -1,0 +1,191 @@
+package org.visitortracker.pipeline;
+
+import org.opencv.core.Mat;
+import org.visitortracker.config.ConfigException;
+import org.visitortracker.config.Settings;
+import org.visitortracker.core.analysis.GroundProjection;
+import org.visitortracker.core.detect.BackgroundModel;
+import org.visitortracker.core.detect.DetectorConfig;
+import org.visitortracker.core.geometry.Calibration;
+import org.visitortracker.core.geometry.Point2;
+import org.visitortracker.core.model.Detection;
+import org.visitortracker.core.track.LostVisitorSearch;
+import org.visitortracker.core.track.MultiObjectTracker;
+import org.visitortracker.core.track.TrackerConfig;
+import org.visitortracker.core.track.Trackers;
+import org.visitortracker.mot.MotFile;
+import org.visitortracker.mot.SeqInfo;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+
+/**
+ * The pipeline as {@code agents.properties} and the launcher's options describe it. Validates every
+ * setting when built, so a bad value fails before any agent starts.
+ */
+public final class ConfiguredPipeline implements PipelineFactory {
+    private final RunSpec spec;
+    private final DetectorConfig detector;
+    private final TrackerConfig tracker;
+    private final AnalysisConfig analysis;
+    private final Calibration calibration;
+    private final int hueBins, satBins;
+    private final boolean histogramMask;
+    private final int maxReconnects;
+    private final long backoffMillis;
+    private final double minScore;
+    private final String name;
+    private final double fps;
+    private final int width, height, maxFrames;
+    private final TreeMap<Integer, List<Detection>> detections;
+
+    public ConfiguredPipeline(RunSpec spec, Settings s) {
+        this.spec = spec;
+        detector = DetectorConfig.from(s);
+        tracker = TrackerConfig.from(s);
+        analysis = AnalysisConfig.from(s);
+        hueBins = s.getInt("histogram.hue-bins", 16, 1, 180);
+        satBins = s.getInt("histogram.saturation-bins", 16, 1, 256);
+        histogramMask = s.getBoolean("histogram.use-mask", true);
+        maxReconnects = s.getInt("source.max-reconnects", 5, 0, 1_000_000);
+        backoffMillis = s.getInt("source.reconnect-backoff-ms", 500, 1, 600_000);
+        minScore = s.getDouble("detections.min-score", 0, -1e9, 1e9);
+
+        SeqInfo seq = spec.seqinfo() == null ? null : SeqInfo.read(spec.seqinfo());
+        FrameReaders.Probe probe = spec.source() == null ? null : FrameReaders.probe(spec.source());
+        if (probe == null && seq == null) {
+            throw new IllegalArgumentException("--detections without --source needs --seqinfo (frame rate and size)");
+        }
+        name = spec.sequenceName() != null ? spec.sequenceName()
+                : seq != null ? seq.name()
+                : baseName(spec.source());
+        double f = seq != null ? seq.frameRate() : probe.fps();
+        if (!(f > 0)) f = s.getDouble("source.fps", 25, 0.1, 1000); // image folders carry no frame rate
+        fps = f;
+        width = probe != null ? probe.width() : seq.width();
+        height = probe != null ? probe.height() : seq.height();
+        int length = seq != null ? seq.length() : (probe.frames() > 0 ? probe.frames() : 0);
+        maxFrames = spec.maxFrames() > 0 ? (length > 0 ? Math.min(length, spec.maxFrames()) : spec.maxFrames()) : length;
+        detections = spec.detections() == null ? null : MotFile.readDetections(spec.detections(), minScore);
+        calibration = loadCalibration(s.getString("geometry.calibration", "auto"), name);
+        if (detector.method() != DetectorConfig.Method.CONTOUR && calibration == null && detections == null) {
+            throw new ConfigException("detector.method", detector.method().name().toLowerCase().replace('_', '-')
+                    + " needs a ground-plane calibration (geometry.calibration); none found for " + name
+                    + "; use detector.method=contour or give geometry.calibration=FILE");
+        }
+    }
+
+    private static Calibration loadCalibration(String key, String sequence) {
+        if (key.equals("none")) return null;
+        Path p;
+        if (key.equals("auto")) {
+            p = Path.of("data", "calibration", sequence + ".properties");
+            if (!Files.isRegularFile(p)) return null;
+        } else {
+            p = Path.of(key);
+            if (!Files.isRegularFile(p)) throw new ConfigException("geometry.calibration", "file not found: " + key);
+        }
+        return Calibration.load(p);
+    }
+
+    static String baseName(String source) {
+        String s = source.replaceAll("[/\\\\]+$", "");
+        int slash = Math.max(s.lastIndexOf('/'), s.lastIndexOf('\\'));
+        String b = s.substring(slash + 1);
+        if (FrameReaders.isUrl(source)) return "camera";
+        if (b.equals("img1") && slash > 0) return baseName(s.substring(0, slash));
+        int dot = b.lastIndexOf('.');
+        return dot > 0 ? b.substring(0, dot) : b;
+    }
+
+    @Override public String sequenceName() { return name; }
+    @Override public double frameRate() { return fps; }
+    @Override public int width() { return width; }
+    @Override public int height() { return height; }
+    @Override public int maxFrames() { return maxFrames; }
+    @Override public AnalysisConfig analysis() { return analysis; }
+    public TrackerConfig trackerConfig() { return tracker; }
+    public DetectorConfig detectorConfig() { return detector; }
+    public Calibration calibration() { return calibration; }
+
+    @Override
+    public Stages.FrameReader openFrames() {
+        return spec.source() == null ? null : FrameReaders.open(spec.source(), maxReconnects, backoffMillis);
+    }
+
+    @Override
+    public Stages.MotionStage newMotionStage() {
+        if (spec.source() == null) {
+            return new Stages.MotionStage() {
+                @Override public FrameData process(int frame, Mat bgr) { return FrameData.withoutPixels(frame, width, height); }
+                @Override public void close() {}
+            };
+        }
+        BackgroundModel bg = new BackgroundModel(detector);
+        return new Stages.MotionStage() {
+            @Override
+            public FrameData process(int frame, Mat bgr) {
+                Mat mask = bg.apply(bgr);
+                return new FrameData(frame, bgr.cols(), bgr.rows(), MatCodec.bytes(bgr), MatCodec.bytes(mask), bg.motionFraction());
+            }
+
+            @Override public void close() { bg.close(); }
+        };
+    }
+
+    @Override
+    public Stages.ObjectStage newObjectStage() {
+        if (detections != null) {
+            return frame -> detections.getOrDefault(frame.frame(), List.of());
+        }
+        org.visitortracker.core.detect.ContourDetector d = new org.visitortracker.core.detect.ContourDetector(detector);
+        return new Stages.ObjectStage() {
+            @Override
+            public List<Detection> detect(FrameData f) {
+                if (f.motionFraction() < detector.minMotionFraction()) return List.of();
+                return d.detect(f.frame(), MatCodec.mask(f));
+            }
+        };
+    }
+
+    @Override
+    public Stages.AppearanceStage newAppearanceStage() {
+        return new HsvAppearance(hueBins, satBins, histogramMask);
+    }
+
+    @Override
+    public MultiObjectTracker newTracker() {
+        return Trackers.create(tracker, fps);
+    }
+
+    @Override
+    public LostVisitorSearch newSearch() {
+        // A fresh tracker's own search: the search agent then searches exactly as the one-thread tracker does.
+        return Trackers.create(tracker, fps).search();
+    }
+
+    @Override
+    public GroundProjection groundProjection() {
+        if (calibration == null) return null;
+        return (u, v) -> {
+            Point2 g = calibration.homography().toGround(u, v);
+            return new double[] {g.x(), g.y()};
+        };
+    }
+
+    @Override
+    public String describe() {
+        Map<String, Object> m = new TreeMap<>();
+        m.put("sequence", name);
+        m.put("source", spec.source());
+        m.put("detections", spec.detections() == null ? null : spec.detections().toString());
+        m.put("detector", detector.toString());
+        m.put("tracker", tracker.toString());
+        m.put("analysis", analysis.toString());
+        m.put("calibration", calibration == null ? null : calibration.source());
+        return m.toString();
+    }
+}
