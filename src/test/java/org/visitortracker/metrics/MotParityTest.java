@@ -1,7 +1,9 @@
 package org.visitortracker.metrics;
 
+import com.fasterxml.jackson.core.json.JsonReadFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.json.JsonMapper;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 
@@ -37,7 +39,7 @@ class MotParityTest {
         String root = System.getProperty("mot.root");
         assumeTrue(root != null && Files.isDirectory(Path.of(root)), "MOT15 data (mot.root) not available");
         Path dir = Path.of(getClass().getResource("/parity/" + group + "/expected.json").toURI()).getParent();
-        JsonNode doc = new ObjectMapper().readTree(dir.resolve("expected.json").toFile());
+        JsonNode doc = readExpected(dir.resolve("expected.json"));
         MotScorer.RootScore score = new MotScorer().scoreRoot(Path.of(root), dir);
         List<DynamicTest> tests = new ArrayList<>();
         for (JsonNode s : doc.get("sequences")) {
@@ -52,7 +54,18 @@ class MotParityTest {
         return tests;
     }
 
+    /** Python's json writes NaN and -Infinity for py-motmetrics' undefined ratios. */
+    static JsonNode readExpected(Path file) throws IOException {
+        ObjectMapper om = JsonMapper.builder().enable(JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS).build();
+        return om.readTree(file.toFile());
+    }
+
     static void compare(String what, JsonNode expected, MotMetrics m) {
+        compare(what, expected, m, true);
+    }
+
+    /** @param checkMotp false where py-motmetrics' overall MOTP is NaN because a sequence had no match */
+    static void compare(String what, JsonNode expected, MotMetrics m, boolean checkMotp) {
         JsonNode mm = expected.get("motmetrics");
         count(what, mm, "num_frames", m.numFrames());
         count(what, mm, "num_objects", m.numObjects());
@@ -70,8 +83,10 @@ class MotParityTest {
         count(what, mm, "idfp", m.idfp());
         count(what, mm, "idfn", m.idfn());
         ratio(what, mm, "mota", m.mota());
-        ratio(what, mm, "motp", m.motpDistance());
-        assertEquals(1 - mm.get("motp").asDouble(), m.motp(), TOL, what + " MOTP = 1 - motp_mm");
+        if (checkMotp) {
+            ratio(what, mm, "motp", m.motpDistance());
+            assertEquals(1 - mm.get("motp").asDouble(), m.motp(), TOL, what + " MOTP = 1 - motp_mm");
+        }
         ratio(what, mm, "precision", m.precision());
         ratio(what, mm, "recall", m.recall());
         ratio(what, mm, "idf1", m.idf1());
