@@ -2,80 +2,88 @@ package org.visitortracker.core.detect;
 
 import org.opencv.core.Mat;
 import org.visitortracker.core.geometry.Calibration;
-import org.visitortracker.core.geometry.PersonSizeModel;
 import org.visitortracker.core.model.BoundingBox;
 import org.visitortracker.core.model.Detection;
 
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import java.util.Locale;
 
-/** Builds the configured {@link PersonDetector}. */
+/** Builds the configured detectors. */
 public final class Detectors {
     private Detectors() {}
 
     /**
+     * The control agent's core for {@code detector.method}.
+     *
      * @param calibration ground-plane calibration; required by {@code ground-plane} and {@code fusion}, which
-     *                    cannot judge a person's size without it
+     *                    cannot judge a person's size without it (null is fine for {@code contour})
      */
-    public static PersonDetector create(DetectorConfig cfg, Calibration calibration) {
+    public static ObjectDetector objects(DetectorConfig cfg, Calibration calibration) {
         if (cfg.method() != DetectorConfig.Method.CONTOUR && calibration == null) {
-            throw new IllegalArgumentException("detector.method " + cfg.method().name().toLowerCase().replace('_', '-')
+            throw new IllegalArgumentException("detector.method=" + cfg.method().name().toLowerCase(Locale.ROOT).replace('_', '-')
                     + " needs a ground-plane calibration (geometry.calibration); use detector.method=contour without one");
         }
         return switch (cfg.method()) {
-            case CONTOUR -> new Contour(cfg);
+            case CONTOUR -> {
+                ContourDetector c = new ContourDetector(cfg);
+                yield (frame, bgr, mask) -> c.detect(frame, mask);
+            }
             case GROUND_PLANE -> new GroundPlane(cfg, calibration, false);
             case FUSION -> new GroundPlane(cfg, calibration, true);
         };
     }
 
-    /** The paper's detector: MOG2 mask, one box per outer contour. */
-    static final class Contour implements PersonDetector {
+    /** Background model and object detector in one, for a single-threaded run or a benchmark. */
+    public static PersonDetector create(DetectorConfig cfg, Calibration calibration) {
+        return new Combined(new BackgroundModel(cfg), objects(cfg, calibration));
+    }
+
+    static final class Combined implements PersonDetector {
         private final BackgroundModel bg;
-        private final ContourDetector contours;
+        private final ObjectDetector objects;
         private Mat mask;
 
-        Contour(DetectorConfig cfg) {
-            bg = new BackgroundModel(cfg);
-            contours = new ContourDetector(cfg);
+        Combined(BackgroundModel bg, ObjectDetector objects) {
+            this.bg = bg;
+            this.objects = objects;
         }
 
         @Override public List<Detection> detect(int frame, Mat frameBgr) {
             mask = bg.apply(frameBgr);
-            return bg.hasMotion() ? contours.detect(frame, mask) : List.of();
+            // the cheap test first: no motion, nothing to look for
+            return bg.hasMotion() ? objects.detect(frame, frameBgr, mask) : List.of();
         }
         @Override public Mat lastMask() { return mask; }
         @Override public double motionFraction() { return bg.motionFraction(); }
-        @Override public void close() { bg.close(); }
+        @Override public void close() {
+            bg.close();
+            objects.close();
+        }
     }
 
-    /** MOG2 blobs interpreted with the person-size prior, optionally fused with HOG run on the moving regions. */
-    static final class GroundPlane implements PersonDetector {
+    /** Blobs interpreted with the person-size prior, optionally fused with HOG run on the moving regions. */
+    static final class GroundPlane implements ObjectDetector {
         private final DetectorConfig cfg;
-        private final BackgroundModel bg;
         private final GroundPlaneBlobDetector blobs;
         private final HogRegionDetector hog;
         private final Calibration cal;
-        private Mat mask;
 
         GroundPlane(DetectorConfig cfg, Calibration cal, boolean withHog) {
             this.cfg = cfg;
             this.cal = cal;
-            PersonSizeModel size = cal.personSize();
-            bg = new BackgroundModel(cfg);
-            blobs = new GroundPlaneBlobDetector(cfg, size);
-            hog = withHog ? new HogRegionDetector(cfg, size) : null;
+            blobs = new GroundPlaneBlobDetector(cfg, cal.personSize());
+            hog = withHog ? new HogRegionDetector(cfg, cal.personSize()) : null;
         }
 
-        @Override public List<Detection> detect(int frame, Mat frameBgr) {
-            mask = bg.apply(frameBgr);
-            if (!bg.hasMotion()) return List.of();
+        @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask) {
             List<Detection> fromBlobs = new ArrayList<>();
             for (Detection d : blobs.detect(frame, mask)) if (d.confidence() >= cfg.minFill()) fromBlobs.add(d);
             List<Detection> found;
             if (hog == null) {
-                found = fromBlobs;
+                found = new ArrayList<>();
+                for (Detection d : fromBlobs) found.add(new Detection(d.frame(), d.box(), d.confidence() / 2));
             } else {
                 List<BoundingBox> regions = new ArrayList<>();
                 for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
@@ -91,10 +99,7 @@ public final class Detectors {
             return out;
         }
 
-        @Override public Mat lastMask() { return mask; }
-        @Override public double motionFraction() { return bg.motionFraction(); }
         @Override public void close() {
-            bg.close();
             if (hog != null) hog.close();
         }
     }
@@ -102,13 +107,14 @@ public final class Detectors {
     /**
      * HOG boxes are kept after non-maximum suppression; a blob box is added where HOG boxes cover less than
      * {@code coverage} of it and none overlaps it by more than {@code nmsIou} (a person HOG missed: occluded,
-     * cut by the border, a colour too close to the pavement's for gradients). Confidence: HOG boxes 0.5 + score/2 capped at 1,
-     * blob boxes their foreground fill / 2, so a tracker can prefer HOG-confirmed people.
+     * cut by the border, a colour too close to the pavement's for gradients).
+     * Confidence: HOG boxes 0.5 + score/2 capped at 1, blob boxes their foreground fill / 2, so a tracker can
+     * prefer HOG-confirmed people.
      */
     static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage) {
         List<Detection> h = nms(hog, nmsIou);
         List<Detection> out = new ArrayList<>();
-        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + d.confidence() / 2)));
+        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + Math.max(0, d.confidence()) / 2)));
         for (Detection b : blobs) {
             boolean covered = false;
             double inter = 0;

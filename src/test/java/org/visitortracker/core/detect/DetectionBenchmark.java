@@ -52,18 +52,33 @@ public final class DetectionBenchmark {
         VideoCapture cap = new VideoCapture(args[0], Videoio.CAP_FFMPEG);
         if (!cap.isOpened()) throw new IllegalArgumentException("cannot open " + args[0]);
         Mat frame = new Mat();
-        long detectNs = 0, t0 = System.nanoTime();
+        long detectNs = 0, trackNs = 0, t0 = System.nanoTime();
         int n = 0;
-        try (PersonDetector det = Detectors.create(cfg, cal)) {
+        boolean track = s.getBoolean("bench.track", true);
+        org.visitortracker.core.histogram.HistogramConfig hcfg = org.visitortracker.core.histogram.HistogramConfig.from(s);
+        org.visitortracker.core.track.TrackerConfig tcfg = org.visitortracker.core.track.TrackerConfig.from(s);
+        org.visitortracker.core.track.MultiObjectTracker tracker = track
+                ? org.visitortracker.core.track.Trackers.create(tcfg, cap.get(Videoio.CAP_PROP_FPS)) : null;
+        List<org.visitortracker.core.model.TrackedObject> tracks = new ArrayList<>();
+        if (!s.unknownKeys().isEmpty()) throw new IllegalArgumentException("unknown keys " + s.unknownKeys());
+        try (PersonDetector det = Detectors.create(cfg, cal);
+             org.visitortracker.core.histogram.HistogramExtractor hist = new org.visitortracker.core.histogram.HistogramExtractor(hcfg)) {
             while (n < maxFrames && cap.read(frame) && !frame.empty()) {
                 n++;
                 long a = System.nanoTime();
                 List<Detection> found = det.detect(n, frame);
-                detectNs += System.nanoTime() - a;
+                long b = System.nanoTime();
+                detectNs += b - a;
+                if (tracker != null) {
+                    var apps = hist.extractAll(frame, found, det.lastMask());
+                    tracks.addAll(tracker.update(n, found, apps).tracked());
+                    trackNs += System.nanoTime() - b;
+                }
                 all.addAll(found);
                 if (dump.contains(n)) dump(frame, det.lastMask(), found, gtRows, n, out);
             }
         }
+        if (tracker != null) tracks.addAll(tracker.finish());
         double total = (System.nanoTime() - t0) / 1e9;
         cap.release();
         if (out.getParent() != null) Files.createDirectories(out.getParent());
@@ -73,11 +88,20 @@ public final class DetectionBenchmark {
                 w.write(String.format(Locale.ROOT, "%d,-1,%.2f,%.2f,%.2f,%.2f,%.4f,-1,-1,-1%n", d.frame(), b.x(), b.y(), b.width(), b.height(), d.confidence()));
             }
         }
-        System.out.printf(Locale.ROOT, "method=%s frames=%d detections=%d detect-fps=%.1f end-to-end-fps=%.1f%n",
-                cfg.method(), n, all.size(), n / (detectNs / 1e9), n / total);
+        System.out.printf(Locale.ROOT, "method=%s frames=%d detections=%d detect-fps=%.1f track+histogram-fps=%.1f end-to-end-fps=%.1f (decode+detect+histograms+track)%n",
+                cfg.method(), n, all.size(), n / (detectNs / 1e9), trackNs == 0 ? 0 : n / (trackNs / 1e9), n / total);
         if (!args[1].equals("-")) {
             double[] pr = precisionRecall(MotFile.read(Path.of(args[1])), all, n, 0.5);
             System.out.printf(Locale.ROOT, "precision=%.3f recall=%.3f tp=%d fp=%d fn=%d%n", pr[0], pr[1], (int) pr[2], (int) pr[3], (int) pr[4]);
+            if (tracker != null) {
+                Path tf = out.resolveSibling(out.getFileName().toString().replaceFirst("\\.txt$", "") + ".tracks.txt");
+                MotFile.writeResults(tf, tracks);
+                List<MotRow> gtIn = new ArrayList<>();
+                for (MotRow r : gtRows) if (r.frame() <= n) gtIn.add(r);
+                var m = new org.visitortracker.metrics.MotEvaluator().evaluate(gtIn, MotFile.read(tf));
+                System.out.printf(Locale.ROOT, "tracker=%s MOTA=%.3f IDF1=%.3f HOTA=%.3f FP=%d FN=%d IDSW=%d (%s)%n",
+                        tcfg.method(), m.mota(), m.idf1(), m.hota(), m.fp(), m.fn(), m.idsw(), tf);
+            }
         }
     }
 
