@@ -9,6 +9,7 @@ import org.visitortracker.config.Settings;
  */
 public record AnalysisConfig(
         double speedLimit,
+        double speedLimitPixels,
         double speedRearmRatio,
         int kinematicsWindow,
         double directionMinSpeed,
@@ -39,6 +40,7 @@ public record AnalysisConfig(
     public static AnalysisConfig from(Settings s) {
         return new AnalysisConfig(
                 s.getDouble(PREFIX + "speed-limit", 2.5, 0, 1e6),
+                s.getDouble(PREFIX + "speed-limit-pixels", 400, 0, 1e6),
                 s.getDouble(PREFIX + "speed-rearm-ratio", 0.8, 0, 1),
                 s.getInt(PREFIX + "kinematics-window", 5, 2, 1000),
                 s.getDouble(PREFIX + "direction-min-speed", 0.02, 0, 1e6),

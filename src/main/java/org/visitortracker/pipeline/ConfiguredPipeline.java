@@ -83,7 +83,15 @@ public final class ConfiguredPipeline implements PipelineFactory {
         Path p;
         if (key.equals("auto")) {
             p = Path.of("data", "calibration", sequence + ".properties");
-            if (!Files.isRegularFile(p)) return null;
+            if (!Files.isRegularFile(p)) {
+                // aliases.properties maps other names of a calibrated scene (vtest = PETS09-S2L1) to its file
+                Path aliases = Path.of("data", "calibration", "aliases.properties");
+                if (!Files.isRegularFile(aliases)) return null;
+                String target = Settings.load(aliases).getString(sequence, null);
+                if (target == null) return null;
+                p = Path.of("data", "calibration", target + ".properties");
+                if (!Files.isRegularFile(p)) return null;
+            }
         } else {
             p = Path.of(key);
             if (!Files.isRegularFile(p)) throw new ConfigException("geometry.calibration", "file not found: " + key);

@@ -47,7 +47,9 @@ public interface PipelineFactory {
 
     default SpeedEstimator newSpeedEstimator() {
         AnalysisConfig a = analysis();
-        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), a.speedLimit(), a.speedRearmRatio());
+        // Without a ground plane speeds are in pixels per second, with a limit of their own.
+        double limit = groundProjection() != null ? a.speedLimit() : a.speedLimitPixels();
+        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), limit, a.speedRearmRatio());
     }
 
     default DirectionEstimator newDirectionEstimator() {
