@@ -114,4 +114,77 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <!--
+      mvn -Pbenchmark verify: the MOT benchmark (docs/benchmark.md) in a forked JVM, written to target/benchmark/.
+      Options: -Dmot.root= -Dmot.sequences=A,B -Dmot.detections=video|public -Dthresholds=0.65,0.7
+               -Dbench.max-frames=N; -Dbench.timing=true runs the running-time experiment instead.
+      Tests are skipped in this profile (it measures; plain `mvn verify` tests).
+    -->
+    <profile>
+      <id>benchmark</id>
+      <properties>
+        <skipTests>true</skipTests>
+        <mot.sequences></mot.sequences>
+        <mot.detections></mot.detections>
+        <thresholds>0.65,0.7,0.75,0.8,0.9</thresholds>
+        <bench.timing>false</bench.timing>
+        <bench.out>${project.build.directory}/benchmark</bench.out>
+        <bench.max-frames>0</bench.max-frames>
+        <bench.config></bench.config>
+        <bench.timing.objects>10,50,100,200,400,700</bench.timing.objects>
+        <bench.timing.frames>100</bench.timing.frames>
+        <bench.timing.port>1199</bench.timing.port>
+        <bench.heap>-Xmx4g</bench.heap>
+      </properties>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.5.0</version>
+            <executions>
+              <execution>
+                <id>benchmark</id>
+                <phase>verify</phase>
+                <goals>
+                  <goal>exec</goal>
+                </goals>
+                <configuration>
+                  <executable>java</executable>
+                  <!-- compile scope: the system-scope OpenCV jar is not on the runtime classpath -->
+                  <classpathScope>compile</classpathScope>
+                  <workingDirectory>${project.basedir}</workingDirectory>
+                  <environmentVariables>
+                    <OPENCV_LOG_LEVEL>ERROR</OPENCV_LOG_LEVEL>
+                    <OPENCV_FFMPEG_LOGLEVEL>-8</OPENCV_FFMPEG_LOGLEVEL>
+                  </environmentVariables>
+                  <arguments>
+                    <argument>${bench.heap}</argument>
+                    <argument>-Djava.library.path=${opencv.libdir}</argument>
+                    <argument>-Djava.awt.headless=true</argument>
+                    <argument>-Djava.util.logging.config.file=${project.basedir}/src/main/resources/quiet-logging.properties</argument>
+                    <argument>-Dmot.root=${mot.root}</argument>
+                    <argument>-Dmot.sequences=${mot.sequences}</argument>
+                    <argument>-Dmot.detections=${mot.detections}</argument>
+                    <argument>-Dthresholds=${thresholds}</argument>
+                    <argument>-Dbench.out=${bench.out}</argument>
+                    <argument>-Dbench.max-frames=${bench.max-frames}</argument>
+                    <argument>-Dbench.config=${bench.config}</argument>
+                    <argument>-Dbench.timing=${bench.timing}</argument>
+                    <argument>-Dbench.timing.objects=${bench.timing.objects}</argument>
+                    <argument>-Dbench.timing.frames=${bench.timing.frames}</argument>
+                    <argument>-Dbench.timing.port=${bench.timing.port}</argument>
+                    <argument>-classpath</argument>
+                    <classpath/>
+                    <argument>org.visitortracker.bench.BenchmarkMain</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

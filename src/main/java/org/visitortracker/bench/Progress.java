@@ -1,6 +1,5 @@
 package org.visitortracker.bench;
 
-import me.tongfei.progressbar.ConsoleProgressBarConsumer;
 import me.tongfei.progressbar.DelegatingProgressBarConsumer;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
@@ -19,10 +18,10 @@ final class Progress {
                 .setTaskName(task)
                 .setInitialMax(Math.max(1, total))
                 .setUnit(" frames", 1)
-                .setMaxRenderedLength(110)
                 .setStyle(ProgressBarStyle.ASCII)
                 .setUpdateIntervalMillis(terminal ? 500 : 15_000);
-        b.setConsumer(terminal ? new ConsoleProgressBarConsumer(System.err) : new DelegatingProgressBarConsumer(System.err::println));
+        // On a terminal the builder's own consumer fits the bar to the terminal's width.
+        if (!terminal) b.setConsumer(new DelegatingProgressBarConsumer(System.err::println, 130));
         return b.build();
     }
 }
