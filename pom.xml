@@ -133,7 +133,8 @@
         <bench.max-frames>0</bench.max-frames>
         <bench.config></bench.config>
         <bench.timing.objects>10,50,100,200,400,700</bench.timing.objects>
-        <bench.timing.frames>100</bench.timing.frames>
+        <bench.timing.frames>200</bench.timing.frames>
+        <bench.timing.repeats>3</bench.timing.repeats>
         <bench.timing.port>1199</bench.timing.port>
         <bench.heap>-Xmx4g</bench.heap>
       </properties>
@@ -174,6 +175,7 @@
                     <argument>-Dbench.timing=${bench.timing}</argument>
                     <argument>-Dbench.timing.objects=${bench.timing.objects}</argument>
                     <argument>-Dbench.timing.frames=${bench.timing.frames}</argument>
+                    <argument>-Dbench.timing.repeats=${bench.timing.repeats}</argument>
                     <argument>-Dbench.timing.port=${bench.timing.port}</argument>
                     <argument>-classpath</argument>
                     <classpath/>

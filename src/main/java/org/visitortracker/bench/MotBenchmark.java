@@ -98,7 +98,7 @@ public final class MotBenchmark {
 
         Map<String, Object> toMap() {
             Map<String, Object> m = new LinkedHashMap<>();
-            m.put("mot.root", root.toString());
+            m.put("mot.root", ReportWriter.shown(root));
             m.put("mot.sequences", sequences.isEmpty() ? "all" : String.join(",", sequences));
             m.put("mot.detections", modes.isEmpty() ? "default (public for every sequence, video for those with frames)" : String.join(",", modes));
             m.put("thresholds", thresholds);

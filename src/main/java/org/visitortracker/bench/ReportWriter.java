@@ -236,11 +236,18 @@ public final class ReportWriter {
         m.put("frames", run.frames());
         m.put("seconds", finite(run.seconds()));
         m.put("fps", finite(run.fps()));
-        m.put("results", run.resultsFile() == null ? null : run.resultsFile().toString());
+        m.put("results", run.resultsFile() == null ? null : shown(run.resultsFile()));
         if (run.failed()) m.put("error", run.error());
         m.put("ground_truth", run.scored() ? "public" : run.failed() ? "unknown (run failed)" : "none");
         m.put("metrics", run.scored() ? run.metrics().toJsonMap() : null);
         return m;
+    }
+
+    /** A path as the report shows it: relative to the working directory (the project), so no machine path leaks in. */
+    static String shown(Path p) {
+        Path abs = p.toAbsolutePath().normalize();
+        Path here = Path.of("").toAbsolutePath().normalize();
+        return abs.startsWith(here.getRoot()) ? here.relativize(abs).toString().replace('\\', '/') : abs.toString();
     }
 
     private static Double finite(double x) {

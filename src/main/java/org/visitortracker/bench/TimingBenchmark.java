@@ -28,6 +28,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import java.util.concurrent.atomic.AtomicLong;
 
 /**
  * The paper's running-time experiment "with and without agents for 10–700 objects": synthetic scenes of N
@@ -45,25 +46,38 @@ public final class TimingBenchmark {
     public static final String SINGLE = "single-thread", AGENTS = "agents", AGENTS_NO_VISITOR = "agents, no visitor agents";
     static final List<String> MODES = List.of(SINGLE, AGENTS, AGENTS_NO_VISITOR);
 
-    /** One measured run. {@code error} non-null when it failed. */
-    public record Measurement(int objects, String mode, int frames, double seconds, double platformStartSeconds,
-                              int visitorAgents, Boolean sameAsSingleThread, Double mota, Double idf1, String error,
-                              List<String> failedAttempts) {
+    /**
+     * One measured run (the median of its repeats). {@code seconds}: from the start of the run (agents: from
+     * {@code startTracker}) to the results file; {@code firstFrameSeconds}: to the first frame's tracks, which for
+     * the agents includes starting them and their directory look-ups. {@code error} non-null when it failed;
+     * {@code failedAttempts} the failures that were started again.
+     */
+    public record Measurement(int objects, String mode, int frames, double seconds, double firstFrameSeconds,
+                              double platformStartSeconds, int visitorAgents, Boolean sameAsSingleThread, Double mota,
+                              Double idf1, String error, List<String> failedAttempts, List<Double> repeatsMsPerFrame) {
         public Measurement {
             failedAttempts = List.copyOf(failedAttempts);
+            repeatsMsPerFrame = List.copyOf(repeatsMsPerFrame);
         }
 
-        Measurement withFailedAttempts(List<String> f) {
-            return new Measurement(objects, mode, frames, seconds, platformStartSeconds, visitorAgents, sameAsSingleThread,
-                    mota, idf1, error, f);
-        }
-
+        /** Wall time per frame over the whole run. */
         public double msPerFrame() {
             return error == null && frames > 0 ? 1000 * seconds / frames : Double.NaN;
         }
+
+        /** Wall time per frame after the first frame: the steady state, without start-up. */
+        public double steadyMsPerFrame() {
+            return error == null && frames > 1 ? 1000 * (seconds - firstFrameSeconds) / (frames - 1) : Double.NaN;
+        }
+
+        Measurement with(List<String> failures, List<Double> repeats) {
+            return new Measurement(objects, mode, frames, seconds, firstFrameSeconds, platformStartSeconds, visitorAgents,
+                    sameAsSingleThread, mota, idf1, error, failures, repeats);
+        }
     }
 
-    public record Options(List<Integer> objects, int frames, long seed, int port, Path out, Path config, List<String> modes) {
+    public record Options(List<Integer> objects, int frames, int repeats, long seed, int port, Path out, Path config,
+                          List<String> modes) {
         public static Options fromSystem() {
             List<Integer> n = new ArrayList<>();
             for (String s : MotBenchmark.list(MotBenchmark.prop("bench.timing.objects", "10,50,100,200,400,700"))) {
@@ -71,16 +85,20 @@ public final class TimingBenchmark {
                 if (v < 1) throw new IllegalArgumentException("bench.timing.objects: " + v + " must be >= 1");
                 n.add(v);
             }
-            int frames = Integer.parseInt(MotBenchmark.prop("bench.timing.frames", "100"));
+            int frames = Integer.parseInt(MotBenchmark.prop("bench.timing.frames", "200"));
             if (frames < 2) throw new IllegalArgumentException("bench.timing.frames must be >= 2");
+            int repeats = Integer.parseInt(MotBenchmark.prop("bench.timing.repeats", "3"));
+            if (repeats < 1) throw new IllegalArgumentException("bench.timing.repeats must be >= 1");
             String cfg = MotBenchmark.prop("bench.config", "");
             Path config = !cfg.isEmpty() ? Path.of(cfg) : Files.isRegularFile(Path.of("agents.properties")) ? Path.of("agents.properties") : null;
             List<String> modes = new ArrayList<>();
             for (String m : MotBenchmark.prop("bench.timing.modes", String.join(";", MODES)).split(";")) {
-                if (!MODES.contains(m.strip())) throw new IllegalArgumentException("bench.timing.modes: '" + m + "' is not one of " + MODES + " (separate with ;)");
+                if (!MODES.contains(m.strip())) {
+                    throw new IllegalArgumentException("bench.timing.modes: '" + m + "' is not one of " + MODES + " (separate with ;)");
+                }
                 modes.add(m.strip());
             }
-            return new Options(n, frames, Long.parseLong(MotBenchmark.prop("bench.timing.seed", "42")),
+            return new Options(n, frames, repeats, Long.parseLong(MotBenchmark.prop("bench.timing.seed", "42")),
                     Integer.parseInt(MotBenchmark.prop("bench.timing.port", "1199")),
                     Path.of(MotBenchmark.prop("bench.out", "target/benchmark")), config, modes);
         }
@@ -110,21 +128,25 @@ public final class TimingBenchmark {
         System.exit(code);
     }
 
+    static final int WARM_UP_FRAMES = 20;
+
     int run() {
         Path dir = options.out().resolve("timing");
-        long total = 0;
-        for (int ignored : options.objects()) total += (long) options.frames() * options.modes().size();
-        System.err.printf(Locale.ROOT, "timing benchmark: objects %s, %d frames each, modes %s; output %s%n",
-                options.objects(), options.frames(), options.modes(), options.out());
+        long total = (long) WARM_UP_FRAMES * options.modes().size()
+                + (long) options.objects().size() * options.modes().size() * options.frames() * options.repeats();
+        System.err.printf(Locale.ROOT, "timing benchmark: objects %s, %d frames, %d repeats, modes %s; output %s%n",
+                options.objects(), options.frames(), options.repeats(), options.modes(), options.out());
         List<Measurement> all = new ArrayList<>();
-        try (ProgressBar pb = Progress.bar("timing", total + 20L * options.modes().size())) {
+        try (ProgressBar pb = Progress.bar("timing", total)) {
             bar = pb;
             // Warm-up, not measured: class loading and JIT would otherwise be charged to the first mode.
-            SyntheticScene warm = SyntheticScene.generate(options.objects().get(0), 20, options.seed());
+            SyntheticScene warm = SyntheticScene.generate(options.objects().get(0), WARM_UP_FRAMES, options.seed());
             Path warmDir = dir.resolve("warm-up");
             warm.write(warmDir);
-            for (String mode : options.modes()) measure(warm, warmDir, mode, warmDir.resolve(slug(mode) + ".txt"), null);
-
+            for (String mode : options.modes()) {
+                pb.setExtraMessage("warm-up, " + mode);
+                measureOnce(warm, warmDir, mode, warmDir.resolve(slug(mode) + ".txt"), null);
+            }
             for (int n : options.objects()) {
                 SyntheticScene scene = SyntheticScene.generate(n, options.frames(), options.seed());
                 Path sceneDir = dir.resolve("scenes").resolve(scene.name());
@@ -144,8 +166,8 @@ public final class TimingBenchmark {
         String generated = ZonedDateTime.now(ZoneOffset.UTC).format(DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm 'UTC'"));
         write(options, generated, ReportWriter.machine(), all, options.out());
         for (Measurement m : all) {
-            System.err.printf(Locale.ROOT, "%4d objects  %-26s %9.2f ms/frame%s%n", m.objects(), m.mode(), m.msPerFrame(),
-                    m.error() == null ? "" : "  FAILED: " + m.error());
+            System.err.printf(Locale.ROOT, "%4d objects  %-26s %9.2f ms/frame (%.2f after the first)%s%n", m.objects(), m.mode(),
+                    m.msPerFrame(), m.steadyMsPerFrame(), m.error() == null ? "" : "  FAILED: " + m.error());
         }
         System.err.println("timing benchmark: " + options.out().resolve("timing.md"));
         return all.stream().anyMatch(m -> m.error() != null) ? 1 : 0;
@@ -155,45 +177,67 @@ public final class TimingBenchmark {
         return mode.replace(", ", "-").replace(' ', '-');
     }
 
+    static final int ATTEMPTS = 5;
+
     /**
-     * Measures one mode on one scene. A failed agent run is tried again (at most {@value #ATTEMPTS} times) and
-     * every failure is kept for the report: the agents' start has a race (see docs/benchmark.md) that a
-     * benchmark must not hide.
+     * Measures one mode on one scene {@code repeats} times and keeps the median run (by steady-state time per
+     * frame). A failed agent run is started again, at most {@value #ATTEMPTS} times in a row, and every failure
+     * is kept for the report: the agents' start has a race (docs/benchmark.md) that a benchmark must not hide.
      */
     private Measurement measure(SyntheticScene scene, Path sceneDir, String mode, Path results, Path singleResults) {
         List<String> failures = new ArrayList<>();
-        long start = bar.getCurrent();
-        for (int attempt = 1; ; attempt++) {
-            bar.stepTo(start);
+        List<Measurement> ok = new ArrayList<>();
+        int failuresInARow = 0;
+        while (ok.size() < options.repeats()) {
+            long start = bar.getCurrent();
             Measurement m = measureOnce(scene, sceneDir, mode, results, singleResults);
-            if (m.error() == null || attempt >= ATTEMPTS || mode.equals(SINGLE)) {
-                return m.withFailedAttempts(failures);
+            if (m.error() == null) {
+                ok.add(m);
+                failuresInARow = 0;
+                continue;
             }
+            bar.stepTo(start);
             failures.add(m.error());
+            if (++failuresInARow >= ATTEMPTS || mode.equals(SINGLE)) {
+                bar.stepBy((long) (options.repeats() - ok.size()) * scene.frames());
+                return m.with(failures, ok.stream().map(Measurement::steadyMsPerFrame).toList());
+            }
         }
+        List<Double> repeats = ok.stream().map(Measurement::steadyMsPerFrame).toList();
+        List<Measurement> sorted = new ArrayList<>(ok);
+        sorted.sort((a, b) -> Double.compare(a.steadyMsPerFrame(), b.steadyMsPerFrame()));
+        // The files of the median run are the last run's; results are deterministic, and "same" holds for every run.
+        Boolean same = ok.stream().allMatch(x -> x.sameAsSingleThread() == null) ? null
+                : ok.stream().allMatch(x -> Boolean.TRUE.equals(x.sameAsSingleThread()));
+        Measurement median = sorted.get(sorted.size() / 2);
+        return new Measurement(median.objects(), median.mode(), median.frames(), median.seconds(), median.firstFrameSeconds(),
+                median.platformStartSeconds(), median.visitorAgents(), same, median.mota(), median.idf1(), null, failures, repeats);
     }
 
-    static final int ATTEMPTS = 3;
-
-    private Measurement measureOnce(SyntheticScene scene, Path sceneDir, String mode, Path results, Path singleResults) {
+    Measurement measureOnce(SyntheticScene scene, Path sceneDir, String mode, Path results, Path singleResults) {
         long start = bar.getCurrent();
+        AtomicLong firstFrame = new AtomicLong();
         try {
             Files.createDirectories(results.getParent());
             Settings s = base.with("analysis.visitor-agents", Boolean.toString(!mode.equals(AGENTS_NO_VISITOR)));
             RunSpec spec = new RunSpec(null, sceneDir.resolve("det").resolve("det.txt"), sceneDir.resolve("seqinfo.ini"), scene.name(), 0);
             ConfiguredPipeline pipeline = new ConfiguredPipeline(spec, s); // reads det.txt: outside the measured time
-            RunContext ctx = new RunContext(pipeline, null, results, p -> bar.stepTo(start + Math.min(p.frame(), scene.frames())));
+            RunContext ctx = new RunContext(pipeline, null, results, p -> {
+                firstFrame.compareAndSet(0, System.nanoTime());
+                bar.stepTo(start + Math.min(p.frame(), scene.frames()));
+            });
             double seconds, platformStart = Double.NaN;
+            long t0;
             Map<String, Map<String, Object>> stats;
             if (mode.equals(SINGLE)) {
-                long t0 = System.nanoTime();
+                t0 = System.nanoTime();
                 stats = SingleThreadRunner.run(ctx);
                 seconds = (System.nanoTime() - t0) / 1e9;
             } else {
                 long p0 = System.nanoTime();
                 Platform platform = Platform.start(PlatformConfig.from(s).withPort(options.port()));
                 try {
-                    long t0 = System.nanoTime();
+                    t0 = System.nanoTime();
                     platformStart = (t0 - p0) / 1e9;
                     platform.startTracker(ctx);
                     stats = ctx.done().get(60, TimeUnit.MINUTES);
@@ -203,11 +247,13 @@ public final class TimingBenchmark {
                 }
             }
             bar.stepTo(start + scene.frames());
+            double first = firstFrame.get() == 0 ? Double.NaN : (firstFrame.get() - t0) / 1e9;
             int frames = intStat(stats, "vt-motion-detection", "frames");
             int visitorAgents = intStat(stats, "vt-control", "visitor_agents_created");
             Boolean same = singleResults == null ? null : Files.mismatch(singleResults, results) == -1;
             MotMetrics m = new MotScorer().scoreFiles(sceneDir.resolve("gt").resolve("gt.txt"), results);
-            return new Measurement(scene.objects(), mode, frames, seconds, platformStart, visitorAgents, same, m.mota(), m.idf1(), null, List.of());
+            return new Measurement(scene.objects(), mode, frames, seconds, first, platformStart, visitorAgents, same,
+                    m.mota(), m.idf1(), null, List.of(), List.of());
         } catch (java.util.concurrent.ExecutionException e) {
             return failed(scene, mode, start, e.getCause() == null ? e : e.getCause());
         } catch (TimeoutException e) {
@@ -224,7 +270,8 @@ public final class TimingBenchmark {
         bar.stepTo(start + scene.frames());
         String msg = e.getMessage() == null ? e.toString() : e.getMessage();
         System.err.println("\ntiming benchmark: " + scene.objects() + " objects, " + mode + " failed (" + msg + ")");
-        return new Measurement(scene.objects(), mode, 0, Double.NaN, Double.NaN, 0, null, null, null, msg, List.of());
+        return new Measurement(scene.objects(), mode, 0, Double.NaN, Double.NaN, Double.NaN, 0, null, null, null, msg,
+                List.of(), List.of());
     }
 
     private static int intStat(Map<String, Map<String, Object>> stats, String role, String key) {
@@ -244,6 +291,7 @@ public final class TimingBenchmark {
             Map<String, Object> opts = new LinkedHashMap<>();
             opts.put("objects", o.objects());
             opts.put("frames", o.frames());
+            opts.put("repeats", o.repeats());
             opts.put("seed", o.seed());
             opts.put("frame_rate", SyntheticScene.FRAME_RATE);
             opts.put("noise_px", SyntheticScene.NOISE_PX);
@@ -257,6 +305,9 @@ public final class TimingBenchmark {
                 r.put("frames", m.frames());
                 r.put("seconds", finite(m.seconds()));
                 r.put("ms_per_frame", finite(m.msPerFrame()));
+                r.put("ms_per_frame_after_first", finite(m.steadyMsPerFrame()));
+                r.put("first_frame_seconds", finite(m.firstFrameSeconds()));
+                r.put("repeats_ms_per_frame_after_first", m.repeatsMsPerFrame());
                 r.put("platform_start_seconds", finite(m.platformStartSeconds()));
                 r.put("visitor_agents", m.visitorAgents());
                 r.put("same_results_as_single_thread", m.sameAsSingleThread());
@@ -273,7 +324,7 @@ public final class TimingBenchmark {
         }
         Map<String, TreeMap<Integer, Double>> series = new LinkedHashMap<>();
         for (Measurement m : all) {
-            if (m.error() == null) series.computeIfAbsent(m.mode(), k -> new TreeMap<>()).put(m.objects(), m.msPerFrame());
+            if (m.error() == null) series.computeIfAbsent(m.mode(), k -> new TreeMap<>()).put(m.objects(), m.steadyMsPerFrame());
         }
         Charts.timing(series, out.resolve("timing.png"));
     }
@@ -282,44 +333,57 @@ public final class TimingBenchmark {
         StringBuilder md = new StringBuilder("# Running time with and without agents\n\n");
         md.append("Generated ").append(generated).append(" on ").append(ReportWriter.machineLine(machine)).append(".\n\n");
         md.append(String.format(Locale.ROOT, "Synthetic scenes (`SyntheticScene`, seed %d): N boxes at constant velocity, bouncing off "
-                + "the border, detection noise σ = %.1f px, %d frames at %.0f fps, det.txt input (no pixels). Wall time per frame "
-                + "from the first frame to the results file; the JADE platform's start is excluded and shown apart. "
-                + "Visitor agents: one JADE agent per visitor, at most `analysis.visitor-agents-max`. "
-                + "Same = results file byte-identical to the single-thread run's. MOTA/IDF1 against the scene's own ground truth "
-                + "(a sanity check that the tracker tracked, not a benchmark figure).\n\n",
-                o.seed(), SyntheticScene.NOISE_PX, o.frames(), SyntheticScene.FRAME_RATE));
-        md.append("| objects | mode | ms/frame | × single-thread | platform start s | visitor agents | same | MOTA | IDF1 |\n");
-        md.append("|---:|---|---:|---:|---:|---:|---|---:|---:|\n");
+                + "the border, detection noise σ = %.1f px, %d frames at %.0f fps, det.txt input (no pixels, so no histograms). "
+                + "Median of %d runs. *ms/frame*: wall time from the start of the run (agents: `startTracker`) to the results "
+                + "file, over the frames; *after 1st*: the same without the first frame, i.e. the steady state without the "
+                + "agents' start; *× single*: steady state over the single-thread's. *1st frame ms*: start to the first frame's "
+                + "tracks (agents: creating the agents and their directory look-ups). The JADE platform's own start is excluded "
+                + "and shown apart. Visitor agents: one JADE agent per visitor, at most `analysis.visitor-agents-max`. "
+                + "Same: results file byte-identical to the single-thread run's. MOTA/IDF1 against the scene's own ground truth "
+                + "(a check that the tracker tracked, not a benchmark figure).\n\n",
+                o.seed(), SyntheticScene.NOISE_PX, o.frames(), SyntheticScene.FRAME_RATE, o.repeats()));
+        md.append("| objects | mode | ms/frame | after 1st | × single | 1st frame ms | platform start s | visitor agents | same | MOTA | IDF1 |\n");
+        md.append("|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
         Map<Integer, Double> single = new TreeMap<>();
-        for (Measurement m : all) if (m.mode().equals(SINGLE) && m.error() == null) single.put(m.objects(), m.msPerFrame());
+        for (Measurement m : all) if (m.mode().equals(SINGLE) && m.error() == null) single.put(m.objects(), m.steadyMsPerFrame());
         for (Measurement m : all) {
             if (m.error() != null) {
                 md.append("| ").append(m.objects()).append(" | ").append(m.mode()).append(" | failed: ")
-                        .append(m.error().replace('|', '/')).append(" | | | | | | |\n");
+                        .append(m.error().replace('|', '/')).append(" | | | | | | | | |\n");
                 continue;
             }
             Double s = single.get(m.objects());
-            md.append("| ").append(m.objects()).append(" | ").append(m.mode()).append(" | ")
-                    .append(String.format(Locale.ROOT, "%.2f", m.msPerFrame())).append(" | ")
-                    .append(s == null || m.mode().equals(SINGLE) ? "1" : String.format(Locale.ROOT, "%.2f", m.msPerFrame() / s)).append(" | ")
-                    .append(Double.isFinite(m.platformStartSeconds()) ? String.format(Locale.ROOT, "%.2f", m.platformStartSeconds()) : "–")
-                    .append(" | ").append(m.visitorAgents()).append(" | ")
-                    .append(m.sameAsSingleThread() == null ? "–" : m.sameAsSingleThread() ? "yes" : "**no**").append(" | ")
-                    .append(ReportWriter.pct(m.mota() == null ? Double.NaN : m.mota())).append(" | ")
-                    .append(ReportWriter.pct(m.idf1() == null ? Double.NaN : m.idf1())).append(" |\n");
+            md.append("| ").append(m.objects()).append(" | ").append(m.mode())
+                    .append(" | ").append(f2(m.msPerFrame()))
+                    .append(" | ").append(f2(m.steadyMsPerFrame()))
+                    .append(" | ").append(s == null || m.mode().equals(SINGLE) ? "1" : f2(m.steadyMsPerFrame() / s))
+                    .append(" | ").append(f2(1000 * m.firstFrameSeconds()))
+                    .append(" | ").append(f2(m.platformStartSeconds()))
+                    .append(" | ").append(m.visitorAgents())
+                    .append(" | ").append(m.sameAsSingleThread() == null ? "–" : m.sameAsSingleThread() ? "yes" : "**no**")
+                    .append(" | ").append(ReportWriter.pct(m.mota() == null ? Double.NaN : m.mota()))
+                    .append(" | ").append(ReportWriter.pct(m.idf1() == null ? Double.NaN : m.idf1())).append(" |\n");
         }
         long retried = all.stream().filter(m -> !m.failedAttempts().isEmpty()).count();
         if (retried > 0) {
-            md.append("\nAgent runs that failed and were started again (the agents' start-up race): ");
+            md.append("\nAgent runs that failed and were started again (the agents' start-up race, docs/benchmark.md): ");
             List<String> l = new ArrayList<>();
             for (Measurement m : all) {
-                if (!m.failedAttempts().isEmpty()) l.add(m.objects() + " objects, " + m.mode() + ": " + m.failedAttempts().size()
-                        + " × \"" + m.failedAttempts().get(0) + "\"");
+                if (m.failedAttempts().isEmpty()) continue;
+                TreeMap<String, Integer> kinds = new TreeMap<>();
+                m.failedAttempts().forEach(f -> kinds.merge(f, 1, Integer::sum));
+                List<String> k = new ArrayList<>();
+                kinds.forEach((msg, c) -> k.add(c + " × \"" + msg + "\""));
+                l.add(m.objects() + " objects, " + m.mode() + ": " + String.join(", ", k));
             }
             md.append(String.join("; ", l)).append(".\n");
         }
-        md.append("\nPlot: `timing.png` (log-log). Measured on a shared machine: other jobs may add noise; one run per point.\n");
+        md.append("\nPlot: `timing.png` (steady state, log-log). Measured on a shared machine: other jobs add noise.\n");
         return md.toString();
+    }
+
+    private static String f2(double x) {
+        return Double.isFinite(x) ? String.format(Locale.ROOT, "%.2f", x) : "–";
     }
 
     private static Double finite(double x) {

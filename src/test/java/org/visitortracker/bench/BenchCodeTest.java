@@ -165,15 +165,17 @@ class BenchCodeTest {
 
     @Test
     void timingReportNamesEveryModeAndRatio(@TempDir Path dir) throws IOException {
-        TimingBenchmark.Options o = new TimingBenchmark.Options(List.of(10), 20, 42, 1199, dir, null, TimingBenchmark.MODES);
+        TimingBenchmark.Options o = new TimingBenchmark.Options(List.of(10), 21, 1, 42, 1199, dir, null, TimingBenchmark.MODES);
         List<TimingBenchmark.Measurement> m = List.of(
-                new TimingBenchmark.Measurement(10, TimingBenchmark.SINGLE, 20, 0.02, Double.NaN, 0, null, 1.0, 1.0, null, List.of()),
-                new TimingBenchmark.Measurement(10, TimingBenchmark.AGENTS, 20, 0.2, 0.5, 10, true, 1.0, 1.0, null, List.of("race")));
+                new TimingBenchmark.Measurement(10, TimingBenchmark.SINGLE, 21, 0.021, 0.001, Double.NaN, 0, null, 1.0, 1.0, null,
+                        List.of(), List.of(1.0)),
+                new TimingBenchmark.Measurement(10, TimingBenchmark.AGENTS, 21, 0.31, 0.11, 0.5, 10, true, 1.0, 1.0, null,
+                        List.of("race", "race"), List.of(10.0)));
         TimingBenchmark.write(o, "2026-01-01 00:00 UTC", Map.of("cores", 2, "os", "Linux", "java", "17"), m, dir);
         String md = Files.readString(dir.resolve("timing.md"));
-        assertTrue(md.contains("| 10 | single-thread | 1.00 | 1 |"), md);
-        assertTrue(md.contains("| 10 | agents | 10.00 | 10.00 | 0.50 | 10 | yes | 100.0 | 100.0 |"), md);
-        assertTrue(md.contains("1 × \"race\""), md);
+        assertTrue(md.contains("| 10 | single-thread | 1.00 | 1.00 | 1 | 1.00 | – | 0 | – | 100.0 | 100.0 |"), md);
+        assertTrue(md.contains("| 10 | agents | 14.76 | 10.00 | 10.00 | 110.00 | 0.50 | 10 | yes | 100.0 | 100.0 |"), md);
+        assertTrue(md.contains("10 objects, agents: 2 × \"race\""), md);
         assertTrue(Files.size(dir.resolve("timing.png")) > 0);
     }
 }
