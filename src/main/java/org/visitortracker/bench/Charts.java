@@ -24,6 +24,11 @@ import java.util.TreeMap;
 public final class Charts {
     static final int WIDTH = 900, HEIGHT = 560;
 
+    /** Dark, distinct colours (Tableau 10): JFreeChart's defaults include yellow, unreadable on white. */
+    static final Color[] PALETTE = {new Color(0x1f77b4), new Color(0xff7f0e), new Color(0x2ca02c), new Color(0xd62728),
+            new Color(0x9467bd), new Color(0x8c564b), new Color(0xe377c2), new Color(0x7f7f7f), new Color(0xbcbd22),
+            new Color(0x17becf)};
+
     private Charts() {}
 
     /** MOTA and IDF1 (%) against the similarity threshold: one line per method, sequence and figure. */
@@ -94,6 +99,16 @@ public final class Charts {
 
     private static void save(JFreeChart chart, Path png) {
         chart.setBackgroundPaint(Color.WHITE);
+        // JFreeChart's grey plot area makes the light series (yellow, green) hard to read.
+        chart.getPlot().setBackgroundPaint(Color.WHITE);
+        if (chart.getPlot() instanceof XYPlot xy) {
+            xy.setDomainGridlinePaint(Color.LIGHT_GRAY);
+            xy.setRangeGridlinePaint(Color.LIGHT_GRAY);
+            for (int i = 0; i < xy.getDataset().getSeriesCount(); i++) xy.getRenderer().setSeriesPaint(i, PALETTE[i % PALETTE.length]);
+        } else if (chart.getPlot() instanceof org.jfree.chart.plot.CategoryPlot cp) {
+            cp.setRangeGridlinePaint(Color.LIGHT_GRAY);
+            for (int i = 0; i < cp.getDataset().getRowCount(); i++) cp.getRenderer().setSeriesPaint(i, PALETTE[i % PALETTE.length]);
+        }
         try {
             ChartUtils.saveChartAsPNG(png.toFile(), chart, WIDTH, HEIGHT);
         } catch (IOException e) {
