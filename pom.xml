@@ -134,7 +134,7 @@
         <bench.config></bench.config>
         <bench.timing.objects>10,50,100,200,400,700</bench.timing.objects>
         <bench.timing.frames>200</bench.timing.frames>
-        <bench.timing.repeats>3</bench.timing.repeats>
+        <bench.timing.repeats>5</bench.timing.repeats>
         <bench.timing.port>1199</bench.timing.port>
         <bench.heap>-Xmx4g</bench.heap>
       </properties>

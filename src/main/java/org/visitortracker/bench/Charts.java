@@ -3,7 +3,7 @@ package org.visitortracker.bench;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
-import org.jfree.chart.axis.LogAxis;
+import org.jfree.chart.axis.LogarithmicAxis;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.plot.PlotOrientation;
 import org.jfree.chart.plot.XYPlot;
@@ -86,13 +86,13 @@ public final class Charts {
                 "objects in the scene", "ms per frame", data, PlotOrientation.VERTICAL, true, false, false);
         XYPlot plot = chart.getXYPlot();
         plot.setRenderer(new XYLineAndShapeRenderer(true, true));
-        LogAxis x = new LogAxis("objects in the scene");
-        x.setBase(10);
-        x.setSmallestValue(1);
+        // LogarithmicAxis labels plain numbers (10, 100, 1000) where LogAxis writes 10^1.7.
+        LogarithmicAxis x = new LogarithmicAxis("objects in the scene (log)");
+        x.setStrictValuesFlag(false);
+        x.setAllowNegativesFlag(false);
         plot.setDomainAxis(x);
-        LogAxis y = new LogAxis("ms per frame (log)");
-        y.setBase(10);
-        y.setSmallestValue(0.001);
+        LogarithmicAxis y = new LogarithmicAxis("ms per frame after the first (log)");
+        y.setStrictValuesFlag(false);
         plot.setRangeAxis(y);
         save(chart, png);
     }

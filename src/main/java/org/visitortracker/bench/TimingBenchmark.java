@@ -87,7 +87,7 @@ public final class TimingBenchmark {
             }
             int frames = Integer.parseInt(MotBenchmark.prop("bench.timing.frames", "200"));
             if (frames < 2) throw new IllegalArgumentException("bench.timing.frames must be >= 2");
-            int repeats = Integer.parseInt(MotBenchmark.prop("bench.timing.repeats", "3"));
+            int repeats = Integer.parseInt(MotBenchmark.prop("bench.timing.repeats", "5"));
             if (repeats < 1) throw new IllegalArgumentException("bench.timing.repeats must be >= 1");
             String cfg = MotBenchmark.prop("bench.config", "");
             Path config = !cfg.isEmpty() ? Path.of(cfg) : Files.isRegularFile(Path.of("agents.properties")) ? Path.of("agents.properties") : null;
@@ -128,7 +128,7 @@ public final class TimingBenchmark {
         System.exit(code);
     }
 
-    static final int WARM_UP_FRAMES = 20;
+    static final int WARM_UP_FRAMES = 50, WARM_UP_OBJECTS = 100;
 
     int run() {
         Path dir = options.out().resolve("timing");
@@ -140,7 +140,7 @@ public final class TimingBenchmark {
         try (ProgressBar pb = Progress.bar("timing", total)) {
             bar = pb;
             // Warm-up, not measured: class loading and JIT would otherwise be charged to the first mode.
-            SyntheticScene warm = SyntheticScene.generate(options.objects().get(0), WARM_UP_FRAMES, options.seed());
+            SyntheticScene warm = SyntheticScene.generate(WARM_UP_OBJECTS, WARM_UP_FRAMES, options.seed());
             Path warmDir = dir.resolve("warm-up");
             warm.write(warmDir);
             for (String mode : options.modes()) {
