@@ -136,6 +136,7 @@
         <bench.timing.frames>200</bench.timing.frames>
         <bench.timing.repeats>5</bench.timing.repeats>
         <bench.timing.port>1199</bench.timing.port>
+        <bench.timing.fork>true</bench.timing.fork>
         <bench.heap>-Xmx4g</bench.heap>
       </properties>
       <build>
@@ -177,6 +178,7 @@
                     <argument>-Dbench.timing.frames=${bench.timing.frames}</argument>
                     <argument>-Dbench.timing.repeats=${bench.timing.repeats}</argument>
                     <argument>-Dbench.timing.port=${bench.timing.port}</argument>
+                    <argument>-Dbench.timing.fork=${bench.timing.fork}</argument>
                     <argument>-classpath</argument>
                     <classpath/>
                     <argument>org.visitortracker.bench.BenchmarkMain</argument>

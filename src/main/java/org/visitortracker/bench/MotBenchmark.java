@@ -130,6 +130,7 @@ public final class MotBenchmark {
     private final Options options;
     private final Settings base;
     private final Map<String, RunResult> done = new LinkedHashMap<>();
+    private final List<String> notes = new ArrayList<>();
     private ProgressBar bar;
 
     MotBenchmark(Options options, Settings base) {
@@ -158,10 +159,10 @@ public final class MotBenchmark {
     }
 
     int runAll() {
+        Double loadAtStart = ReportWriter.loadAverage();
         List<BenchSequence> seqs = BenchSequence.discover(options.root(), options.sequences(), options.videos());
         boolean wantPublic = options.modes().isEmpty() || options.modes().contains(PUBLIC);
         boolean wantVideo = options.modes().isEmpty() || options.modes().contains(VIDEO);
-        List<String> notes = new ArrayList<>();
         List<BenchSequence> publicSeqs = new ArrayList<>(), videoSeqs = new ArrayList<>();
         for (BenchSequence s : seqs) {
             if (wantPublic && s.hasDetections()) publicSeqs.add(s);
@@ -262,7 +263,7 @@ public final class MotBenchmark {
 
         BenchReport report = new BenchReport(
                 ZonedDateTime.now(ZoneOffset.UTC).format(DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm 'UTC'")),
-                ReportWriter.machine(), options.toMap(), configs, results, points, thresholdNotes, notes);
+                ReportWriter.machine(loadAtStart), options.toMap(), configs, results, points, thresholdNotes, notes);
         ReportWriter.write(report, out);
         plots(report, out);
         for (String c : configs.keySet()) {
@@ -352,6 +353,8 @@ public final class MotBenchmark {
                 if (!e.key().equals("detector.method") || !p.mode().equals(VIDEO)) throw e;
                 overrides.put("detector.method", "contour");
                 pipeline = new ConfiguredPipeline(spec(p), settings(overrides));
+                notes.add(p.config() + " " + p.seq().name() + ": no ground-plane calibration for this sequence, so it ran "
+                        + "`detector.method=contour` instead of the configured detector.");
             }
             Files.createDirectories(p.results().getParent());
             RunContext ctx = new RunContext(pipeline, null, p.results(), pr -> bar.stepTo(start + Math.min(pr.frame(), expected)));

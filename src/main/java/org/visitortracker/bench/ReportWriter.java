@@ -176,8 +176,25 @@ public final class ReportWriter {
     }
 
     static String machineLine(Map<String, Object> m) {
+        String load = "";
+        if (m.get("load_average_1min_at_start") != null || m.get("load_average_1min") != null) {
+            load = ", load average " + m.getOrDefault("load_average_1min_at_start", "?") + " at start and "
+                    + m.getOrDefault("load_average_1min", "?") + " at the end";
+        }
         return m.getOrDefault("host", "this machine") + " (" + m.get("cores") + " cores, " + m.get("os") + ", Java "
-                + m.get("java") + ")";
+                + m.get("java") + load + ")";
+    }
+
+    static Double loadAverage() {
+        double l = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        return l >= 0 ? Math.round(l * 100) / 100.0 : null;
+    }
+
+    /** {@link #machine()} with the load average measured at the start of the run. */
+    public static Map<String, Object> machine(Double loadAtStart) {
+        Map<String, Object> m = machine();
+        m.put("load_average_1min_at_start", loadAtStart);
+        return m;
     }
 
     public static Map<String, Object> machine() {
@@ -188,6 +205,8 @@ public final class ReportWriter {
         m.put("os", System.getProperty("os.name") + " " + System.getProperty("os.version") + " " + System.getProperty("os.arch"));
         m.put("java", System.getProperty("java.version"));
         m.put("max_heap_mb", Runtime.getRuntime().maxMemory() / (1024 * 1024));
+        // The machine is shared: the load says how much of it the benchmark had.
+        m.put("load_average_1min", loadAverage());
         return m;
     }
 

@@ -76,8 +76,18 @@ public final class TimingBenchmark {
         }
     }
 
+    /**
+     * @param fork       measure each (objects, mode) in a fresh JVM: JADE keeps the AMS and DF of every stopped
+     *                   platform alive in its JVM, and after some 50 platforms the agents' start hung; a JVM per
+     *                   point also gives every mode the same warm-up
+     * @param runTimeout seconds an agent run may take before it counts as hung (a failed attempt)
+     */
     public record Options(List<Integer> objects, int frames, int repeats, long seed, int port, Path out, Path config,
-                          List<String> modes) {
+                          List<String> modes, boolean fork, int runTimeout) {
+        public Options(List<Integer> objects, int frames, int repeats, long seed, int port, Path out, Path config, List<String> modes) {
+            this(objects, frames, repeats, seed, port, out, config, modes, false, 300);
+        }
+
         public static Options fromSystem() {
             List<Integer> n = new ArrayList<>();
             for (String s : MotBenchmark.list(MotBenchmark.prop("bench.timing.objects", "10,50,100,200,400,700"))) {
@@ -100,13 +110,28 @@ public final class TimingBenchmark {
             }
             return new Options(n, frames, repeats, Long.parseLong(MotBenchmark.prop("bench.timing.seed", "42")),
                     Integer.parseInt(MotBenchmark.prop("bench.timing.port", "1199")),
-                    Path.of(MotBenchmark.prop("bench.out", "target/benchmark")), config, modes);
+                    Path.of(MotBenchmark.prop("bench.out", "target/benchmark")), config, modes,
+                    Boolean.parseBoolean(MotBenchmark.prop("bench.timing.fork", "true")),
+                    Integer.parseInt(MotBenchmark.prop("bench.timing.run-timeout-s", "300")));
         }
     }
 
+    /** Where progress goes: the progress bar in the parent, stdout lines ({@value #STEP}) in a forked child. */
+    interface Steps {
+        long getCurrent();
+
+        void stepTo(long n);
+
+        default void stepBy(long n) { stepTo(getCurrent() + n); }
+
+        default void setExtraMessage(String m) {}
+    }
+
+    static final String STEP = "@step ";
+
     private final Options options;
     private final Settings base;
-    private ProgressBar bar;
+    private Steps bar;
 
     TimingBenchmark(Options options, Settings base) {
         this.options = options;
@@ -120,7 +145,15 @@ public final class TimingBenchmark {
             Options o = Options.fromSystem();
             OpenCv.load();
             Platform.quietLogging(false);
-            code = new TimingBenchmark(o, o.config() == null ? Settings.empty() : Settings.load(o.config())).run();
+            TimingBenchmark t = new TimingBenchmark(o, o.config() == null ? Settings.empty() : Settings.load(o.config()));
+            if (args.length > 0 && args[0].equals(CHILD)) {
+                code = t.child(Integer.parseInt(args[1]), args[2], args[3].equals("-") ? null : Path.of(args[3]), Path.of(args[4]));
+                System.out.flush();
+                System.err.flush();
+                // JADE's shutdown hooks can hang on a stopped platform; the result is written, so halt.
+                Runtime.getRuntime().halt(code);
+            }
+            code = t.run();
         } catch (IllegalArgumentException | UncheckedIOException e) {
             System.err.println("timing benchmark: " + e.getMessage());
             code = 2;
@@ -128,24 +161,119 @@ public final class TimingBenchmark {
         System.exit(code);
     }
 
+    static final String CHILD = "--child";
+
+    /** A forked JVM's work: warm up, measure one (objects, mode), write the measurement as JSON. */
+    int child(int objects, String mode, Path singleResults, Path json) {
+        long[] done = {0, -1};
+        bar = new Steps() {
+            @Override public long getCurrent() { return done[0]; }
+
+            @Override
+            public void stepTo(long n) {
+                done[0] = n;
+                if (n / 10 != done[1] / 10) {
+                    System.out.println(STEP + n);
+                    System.out.flush();
+                    done[1] = n;
+                }
+            }
+        };
+        Path dir = options.out().resolve("timing");
+        SyntheticScene warm = SyntheticScene.generate(WARM_UP_OBJECTS, WARM_UP_FRAMES, options.seed());
+        Path warmDir = dir.resolve("warm-up");
+        measureOnce(warm, warmDir, mode, warmDir.resolve(slug(mode) + "-" + objects + ".txt"), null);
+        bar.stepTo(0);
+        SyntheticScene scene = SyntheticScene.generate(objects, options.frames(), options.seed());
+        Measurement m = measure(scene, dir.resolve("scenes").resolve(scene.name()), mode, resultsFile(dir, mode, scene), singleResults);
+        try {
+            EXCHANGE.writeValue(json.toFile(), m);
+        } catch (IOException e) {
+            System.err.println("timing benchmark: cannot write " + json + ": " + e.getMessage());
+            return 2;
+        }
+        return 0;
+    }
+
+    /** Child to parent: NaN is a legal double there (not standard JSON, hence its own mapper). */
+    static final com.fasterxml.jackson.databind.ObjectMapper EXCHANGE = com.fasterxml.jackson.databind.json.JsonMapper.builder()
+            .enable(com.fasterxml.jackson.core.json.JsonReadFeature.ALLOW_NON_NUMERIC_NUMBERS).build();
+
+    static Path resultsFile(Path dir, String mode, SyntheticScene scene) {
+        return dir.resolve("results").resolve(slug(mode)).resolve(scene.name() + ".txt");
+    }
+
+    /** Runs {@link #child} in a fresh JVM with this JVM's options, relaying its progress to the bar. */
+    private Measurement forked(SyntheticScene scene, String mode, Path singleResults) {
+        Path dir = options.out().resolve("timing");
+        Path json = dir.resolve("children").resolve(scene.name() + "-" + slug(mode) + ".json");
+        Path log = dir.resolve("children").resolve(scene.name() + "-" + slug(mode) + ".log");
+        long start = bar.getCurrent();
+        List<String> cmd = new ArrayList<>();
+        cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        cmd.addAll(java.lang.management.ManagementFactory.getRuntimeMXBean().getInputArguments());
+        cmd.add("-cp");
+        cmd.add(System.getProperty("java.class.path"));
+        cmd.add(TimingBenchmark.class.getName());
+        cmd.add(CHILD);
+        cmd.add(Integer.toString(scene.objects()));
+        cmd.add(mode);
+        cmd.add(singleResults == null ? "-" : singleResults.toString());
+        cmd.add(json.toString());
+        try {
+            Files.createDirectories(json.getParent());
+            Files.deleteIfExists(json);
+            Process p = new ProcessBuilder(cmd).redirectError(log.toFile()).start();
+            try (var in = new java.io.BufferedReader(new java.io.InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8))) {
+                String line;
+                while ((line = in.readLine()) != null) {
+                    if (line.startsWith(STEP)) bar.stepTo(start + Long.parseLong(line.substring(STEP.length()).strip()));
+                }
+            }
+            long limit = (long) options.runTimeout() * (options.repeats() + ATTEMPTS + 1);
+            if (!p.waitFor(limit, TimeUnit.SECONDS)) {
+                p.destroyForcibly();
+                return failed(scene, mode, start, new IllegalStateException("forked JVM did not finish in " + limit + " s; log " + log));
+            }
+            bar.stepTo(start + (long) scene.frames() * options.repeats());
+            if (p.exitValue() != 0 || !Files.isRegularFile(json)) {
+                return failed(scene, mode, start, new IllegalStateException("forked JVM exited with " + p.exitValue() + "; log " + log));
+            }
+            return EXCHANGE.readValue(json.toFile(), Measurement.class);
+        } catch (IOException e) {
+            return failed(scene, mode, start, e);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return failed(scene, mode, start, e);
+        }
+    }
+
     static final int WARM_UP_FRAMES = 50, WARM_UP_OBJECTS = 100;
 
     int run() {
+        Double loadAtStart = ReportWriter.loadAverage();
         Path dir = options.out().resolve("timing");
         long total = (long) WARM_UP_FRAMES * options.modes().size()
                 + (long) options.objects().size() * options.modes().size() * options.frames() * options.repeats();
         System.err.printf(Locale.ROOT, "timing benchmark: objects %s, %d frames, %d repeats, modes %s; output %s%n",
                 options.objects(), options.frames(), options.repeats(), options.modes(), options.out());
         List<Measurement> all = new ArrayList<>();
+        if (options.fork()) total -= (long) WARM_UP_FRAMES * options.modes().size(); // children warm up off the bar
         try (ProgressBar pb = Progress.bar("timing", total)) {
-            bar = pb;
+            bar = new Steps() {
+                @Override public long getCurrent() { return pb.getCurrent(); }
+                @Override public void stepTo(long n) { pb.stepTo(n); }
+                @Override public void setExtraMessage(String m) { pb.setExtraMessage(m); }
+            };
             // Warm-up, not measured: class loading and JIT would otherwise be charged to the first mode.
             SyntheticScene warm = SyntheticScene.generate(WARM_UP_OBJECTS, WARM_UP_FRAMES, options.seed());
             Path warmDir = dir.resolve("warm-up");
             warm.write(warmDir);
-            for (String mode : options.modes()) {
-                pb.setExtraMessage("warm-up, " + mode);
-                measureOnce(warm, warmDir, mode, warmDir.resolve(slug(mode) + ".txt"), null);
+            if (!options.fork()) {
+                for (String mode : options.modes()) {
+                    pb.setExtraMessage("warm-up, " + mode);
+                    measureOnce(warm, warmDir, mode, warmDir.resolve(slug(mode) + ".txt"), null);
+                }
             }
             for (int n : options.objects()) {
                 SyntheticScene scene = SyntheticScene.generate(n, options.frames(), options.seed());
@@ -153,9 +281,9 @@ public final class TimingBenchmark {
                 scene.write(sceneDir);
                 Path single = null;
                 for (String mode : options.modes()) {
-                    Path results = dir.resolve("results").resolve(slug(mode)).resolve(scene.name() + ".txt");
+                    Path results = resultsFile(dir, mode, scene);
                     pb.setExtraMessage(n + " objects, " + mode);
-                    Measurement m = measure(scene, sceneDir, mode, results, single);
+                    Measurement m = options.fork() ? forked(scene, mode, single) : measure(scene, sceneDir, mode, results, single);
                     if (mode.equals(SINGLE) && m.error() == null) single = results;
                     all.add(m);
                 }
@@ -164,7 +292,7 @@ public final class TimingBenchmark {
             bar = null;
         }
         String generated = ZonedDateTime.now(ZoneOffset.UTC).format(DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm 'UTC'"));
-        write(options, generated, ReportWriter.machine(), all, options.out());
+        write(options, generated, ReportWriter.machine(loadAtStart), all, options.out());
         for (Measurement m : all) {
             System.err.printf(Locale.ROOT, "%4d objects  %-26s %9.2f ms/frame (%.2f after the first)%s%n", m.objects(), m.mode(),
                     m.msPerFrame(), m.steadyMsPerFrame(), m.error() == null ? "" : "  FAILED: " + m.error());
@@ -240,7 +368,7 @@ public final class TimingBenchmark {
                     t0 = System.nanoTime();
                     platformStart = (t0 - p0) / 1e9;
                     platform.startTracker(ctx);
-                    stats = ctx.done().get(60, TimeUnit.MINUTES);
+                    stats = ctx.done().get(options.runTimeout(), TimeUnit.SECONDS);
                     seconds = (System.nanoTime() - t0) / 1e9;
                 } finally {
                     platform.close();
@@ -257,7 +385,7 @@ public final class TimingBenchmark {
         } catch (java.util.concurrent.ExecutionException e) {
             return failed(scene, mode, start, e.getCause() == null ? e : e.getCause());
         } catch (TimeoutException e) {
-            return failed(scene, mode, start, new IllegalStateException("no result after 60 min"));
+            return failed(scene, mode, start, new IllegalStateException("hung: no result after " + options.runTimeout() + " s"));
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return failed(scene, mode, start, e);
