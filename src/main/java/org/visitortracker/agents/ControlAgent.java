@@ -83,7 +83,7 @@ public class ControlAgent extends VtAgent {
         ACLMessage req = message(ACLMessage.REQUEST, Protocol.ASSOCIATE, peer(Protocol.SVC_HISTOGRAM));
         AclCodec.writeEnvelope(req, new Messages.AssociateHeader(data.frame(), data.width(), data.height(), dets, false),
                 data.bgr(), data.mask());
-        send(req);
+        deliver(req);
     }
 
     private void onAssociated(ACLMessage m) {
@@ -91,7 +91,7 @@ public class ControlAgent extends VtAgent {
         TrackerUpdate u = t.update();
         ACLMessage out = messageTo(ACLMessage.INFORM, Protocol.TRACKS, TRACK_SINKS);
         AclCodec.writeJson(out, t);
-        send(out);
+        deliver(out);
         if (t.last()) {
             Runnable r = endDone;
             endDone = null;
@@ -103,7 +103,7 @@ public class ControlAgent extends VtAgent {
         manageVisitorAgents(u);
         inFlight.removeFirst();
         framesDone++;
-        send(message(ACLMessage.INFORM, Protocol.FRAME_DONE, peer(Protocol.SVC_MOTION)));
+        deliver(message(ACLMessage.INFORM, Protocol.FRAME_DONE, peer(Protocol.SVC_MOTION)));
         ctx.progress(new RunContext.Progress(u.frame(), present, visitorsTotal));
         maybeSendFinal();
     }
@@ -113,7 +113,7 @@ public class ControlAgent extends VtAgent {
         if (!a.visitorAgents()) return;
         for (int id : u.departed()) {
             if (visitorAgents.remove(id)) {
-                send(message(ACLMessage.REQUEST, Protocol.DEPART, new AID(VisitorAgent.nameOf(id), AID.ISLOCALNAME)));
+                deliver(message(ACLMessage.REQUEST, Protocol.DEPART, new AID(VisitorAgent.nameOf(id), AID.ISLOCALNAME)));
             }
         }
         for (int id : u.born()) {
@@ -146,7 +146,7 @@ public class ControlAgent extends VtAgent {
         finalSent = true;
         ACLMessage req = message(ACLMessage.REQUEST, Protocol.ASSOCIATE, peer(Protocol.SVC_HISTOGRAM));
         AclCodec.writeEnvelope(req, new Messages.AssociateHeader(-1, 0, 0, List.of(), true), null, null);
-        send(req);
+        deliver(req);
     }
 
     private void onDone(ACLMessage m) {
@@ -154,7 +154,7 @@ public class ControlAgent extends VtAgent {
         reports.put(r.role(), r.statistics());
         if (reports.keySet().containsAll(ROLES)) {
             for (int id : visitorAgents) {
-                send(message(ACLMessage.REQUEST, Protocol.DEPART, new AID(VisitorAgent.nameOf(id), AID.ISLOCALNAME)));
+                deliver(message(ACLMessage.REQUEST, Protocol.DEPART, new AID(VisitorAgent.nameOf(id), AID.ISLOCALNAME)));
             }
             ctx.complete(reports);
         }

@@ -35,7 +35,7 @@ public class CountAgent extends VtAgent {
                 ACLMessage r = reply(m, ACLMessage.INFORM);
                 AclCodec.writeJson(r, new VisitorCounter.Count(-1, counter.present(), counter.arrivals(),
                         counter.departures(), counter.maxPresent()));
-                send(r);
+                deliver(r);
             }
         });
     }

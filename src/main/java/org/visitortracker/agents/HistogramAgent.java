@@ -69,7 +69,7 @@ public class HistogramAgent extends VtAgent {
             offload(tracker::finish, lines -> {
                 ACLMessage r = reply(m, ACLMessage.INFORM);
                 AclCodec.writeJson(r, new Messages.Tracks(new TrackerUpdate(-1, lines, List.of(), List.of(), List.of(), List.of()), true));
-                send(r);
+                deliver(r);
                 busy = false;
                 next();
             });
@@ -98,7 +98,7 @@ public class HistogramAgent extends VtAgent {
             Messages.SearchReply reply = AclCodec.readJson(r, Messages.SearchReply.class);
             complete(p, reply.recoveries());
         });
-        send(q);
+        deliver(q);
     }
 
     private void complete(Pending p, List<Recovery> recoveries) {
@@ -109,7 +109,7 @@ public class HistogramAgent extends VtAgent {
             register(p.step(), u);
             ACLMessage r = reply(p.request(), ACLMessage.INFORM);
             AclCodec.writeJson(r, new Messages.Tracks(u, false));
-            send(r);
+            deliver(r);
             busy = false;
             next();
         });

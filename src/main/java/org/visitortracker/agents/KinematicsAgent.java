@@ -33,6 +33,6 @@ abstract class KinematicsAgent extends VtAgent {
         for (int id : p.departed()) forget(id);
         ACLMessage out = messageTo(ACLMessage.INFORM, Protocol.KINEMATICS, Set.of(Protocol.SVC_TRACKING));
         AclCodec.writeJson(out, new Messages.Kinematics(p.frame(), quantity(), values));
-        send(out);
+        deliver(out);
     }
 }

@@ -78,7 +78,7 @@ public class MotionDetectionAgent extends VtAgent {
             ACLMessage m = message(ACLMessage.INFORM, Protocol.FRAME, peer(Protocol.SVC_CONTROL));
             AclCodec.writeEnvelope(m, new Messages.FrameHeader(d.frame(), d.width(), d.height(), d.motionFraction()),
                     d.bgr(), d.mask());
-            send(m);
+            deliver(m);
             framesSent++;
         } else if (o instanceof EndOfStream e) {
             reconnects = e.reconnects();

@@ -42,7 +42,7 @@ public class PositionAgent extends VtAgent {
         points += pts.size();
         ACLMessage out = messageTo(ACLMessage.INFORM, Protocol.POSITIONS, SINKS);
         AclCodec.writeJson(out, new Messages.Positions(t.update().frame(), pts, t.update().departed()));
-        send(out);
+        deliver(out);
     }
 
     @Override

@@ -40,7 +40,7 @@ public class SearchAgent extends VtAgent {
         found += rec.size();
         ACLMessage r = reply(m, ACLMessage.INFORM);
         AclCodec.writeJson(r, new Messages.SearchReply(q.frame(), rec));
-        send(r);
+        deliver(r);
     }
 
     @Override

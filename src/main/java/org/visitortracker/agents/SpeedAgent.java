@@ -43,7 +43,7 @@ public class SpeedAgent extends KinematicsAgent {
         if (ctx.store() != null) ctx.store().addEvent(alarm);
         ACLMessage m = message(ACLMessage.INFORM, Protocol.ALARM, peer(Protocol.SVC_CONTROL));
         AclCodec.writeJson(m, alarm);
-        send(m);
+        deliver(m);
         publish(Protocol.ALARM, alarm);
     }
 

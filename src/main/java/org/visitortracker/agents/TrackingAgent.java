@@ -100,7 +100,7 @@ public class TrackingAgent extends VtAgent {
                 if (ctx.factory().analysis().visitorAgents() && !departedVisitors.contains(p.visitorId())) {
                     ACLMessage m = message(ACLMessage.INFORM, Protocol.PATH, new AID(VisitorAgent.nameOf(p.visitorId()), AID.ISLOCALNAME));
                     AclCodec.writeJson(m, p);
-                    send(m);
+                    deliver(m);
                 }
                 publish(Protocol.PATH, p);
             }

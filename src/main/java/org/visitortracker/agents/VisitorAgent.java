@@ -37,7 +37,7 @@ public class VisitorAgent extends VtAgent {
         handle(Protocol.VISITOR_STATE, m -> {
             ACLMessage r = reply(m, ACLMessage.INFORM);
             AclCodec.writeJson(r, state());
-            send(r);
+            deliver(r);
         });
         handle(Protocol.DEPART, m -> doDelete());
     }

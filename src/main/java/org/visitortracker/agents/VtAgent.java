@@ -178,6 +178,14 @@ public abstract class VtAgent extends Agent {
         return peersReady;
     }
 
+    /** Every message of ours is counted by ontology in the run context (the message-flow test and the summary read it). */
+    protected void deliver(ACLMessage msg) {
+        if (ctx != null && msg.getOntology() != null && msg.getOntology().startsWith(Protocol.PREFIX)) {
+            ctx.countSent(msg.getOntology());
+        }
+        super.send(msg);
+    }
+
     /** A new message with a fresh conversation id and reply-with, as every message of ours carries. */
     protected ACLMessage message(int performative, String ontology, AID... receivers) {
         ACLMessage m = new ACLMessage(performative);
@@ -249,7 +257,7 @@ public abstract class VtAgent extends Agent {
         if (subs == null || subs.isEmpty()) return;
         ACLMessage m = message(ACLMessage.INFORM, ontology, subs.toArray(new AID[0]));
         AclCodec.writeJson(m, content);
-        send(m);
+        deliver(m);
     }
 
     private void onSubscribe(ACLMessage m) {
@@ -260,7 +268,7 @@ public abstract class VtAgent extends Agent {
         } else {
             subscribers.computeIfAbsent(m.getOntology(), k -> new ArrayList<>()).add(m.getSender());
         }
-        send(r);
+        deliver(r);
     }
 
     private void onCancel(ACLMessage m) {
@@ -287,12 +295,12 @@ public abstract class VtAgent extends Agent {
 
     private void endDownstream() {
         if (!downstreamTypes().isEmpty()) {
-            send(messageTo(ACLMessage.INFORM, Protocol.END, downstreamTypes()));
+            deliver(messageTo(ACLMessage.INFORM, Protocol.END, downstreamTypes()));
         }
         ACLMessage done = message(ACLMessage.INFORM, Protocol.DONE);
         done.addReceiver(serviceType().equals(Protocol.SVC_CONTROL) ? getAID() : peer(Protocol.SVC_CONTROL));
         AclCodec.writeJson(done, new DoneReport(serviceType(), statistics()));
-        send(done);
+        deliver(done);
     }
 
     public record DoneReport(String role, Map<String, Object> statistics) {}
@@ -340,7 +348,7 @@ public abstract class VtAgent extends Agent {
                         } else if (m.getPerformative() == ACLMessage.REQUEST || m.getPerformative() == ACLMessage.QUERY_REF) {
                             ACLMessage r = reply(m, ACLMessage.NOT_UNDERSTOOD);
                             r.setContent("\"" + getLocalName() + " does not handle " + m.getOntology() + "\"");
-                            send(r);
+                            deliver(r);
                         }
                     }
                 }

@@ -128,6 +128,7 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
             progress.finish();
             double seconds = (System.nanoTime() - t0) / 1e9;
             Map<String, Object> summary = RunSummary.of(status, mode, pipeline.sequenceName(), seconds, roles, message);
+            if (!noAgents) summary.put("messages", ctx.messagesSent());
             store.finishRun(code == 0, RunSummary.intOf(roles, "vt-motion-detection", "frames"), message);
             writeJson(outDir.resolve("summary.json"), summary);
             if (code == 0) {

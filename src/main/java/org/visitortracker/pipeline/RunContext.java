@@ -20,6 +20,19 @@ public final class RunContext {
     private final Consumer<Progress> progress;
     private final CompletableFuture<Map<String, Map<String, Object>>> done = new CompletableFuture<>();
 
+    private final java.util.concurrent.ConcurrentHashMap<String, java.util.concurrent.atomic.LongAdder> sent = new java.util.concurrent.ConcurrentHashMap<>();
+
+    public void countSent(String ontology) {
+        sent.computeIfAbsent(ontology, k -> new java.util.concurrent.atomic.LongAdder()).increment();
+    }
+
+    /** Messages sent so far, by ontology. */
+    public Map<String, Long> messagesSent() {
+        Map<String, Long> m = new TreeMap<>();
+        sent.forEach((k, v) -> m.put(k, v.sum()));
+        return m;
+    }
+
     public record Progress(int frame, int present, int visitorsTotal) {}
 
     public RunContext(PipelineFactory factory, VisitorStore store, Path resultsFile, Consumer<Progress> progress) {

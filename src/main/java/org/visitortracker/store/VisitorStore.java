@@ -122,12 +122,18 @@ public final class VisitorStore implements AutoCloseable {
         queue.add(new Write(sql, args));
     }
 
-    /** Registers a visitor, or updates its last frame and histogram model. */
+    /**
+     * Registers a visitor, or updates its last frame; a null histogram keeps the stored one (a departure
+     * knows no new appearance), and the first frame never moves later.
+     */
     public void upsertVisitor(int visitorId, int firstFrame, int lastFrame, ColorHistogram histogram) {
         enqueue("MERGE INTO visitors(run_id, visitor_id, first_frame, last_frame, histogram_bins, histogram) KEY(run_id, visitor_id) "
-                        + "VALUES (?, ?, LEAST(?, COALESCE((SELECT first_frame FROM visitors WHERE run_id = ? AND visitor_id = ?), ?)), ?, ?, ?)",
+                        + "VALUES (?, ?, LEAST(?, COALESCE((SELECT first_frame FROM visitors WHERE run_id = ? AND visitor_id = ?), ?)), ?, "
+                        + "COALESCE(?, (SELECT histogram_bins FROM visitors WHERE run_id = ? AND visitor_id = ?)), "
+                        + "COALESCE(?, (SELECT histogram FROM visitors WHERE run_id = ? AND visitor_id = ?)))",
                 runId, visitorId, firstFrame, runId, visitorId, firstFrame, lastFrame,
-                histogram == null ? null : histogram.size(), histogram == null ? null : encode(histogram));
+                histogram == null ? null : histogram.size(), runId, visitorId,
+                histogram == null ? null : encode(histogram), runId, visitorId);
     }
 
     public void addPathPoint(PathPoint p) {
