@@ -3,7 +3,10 @@
 
 CLEAR MOT and identity figures come from py-motmetrics 1.4.0, run exactly as its eval_motchallenge app
 runs: gt loaded with min_confidence=1, results loaded as is, compare_to_groundtruth(gt, res, 'iou',
-distth=0.5), MetricsHost.compute_many(..., generate_overall=True) with mm.lap.default_solver.
+distth=0.5), MetricsHost.compute_many(..., generate_overall=True). py-motmetrics picks the first installed
+LAP solver (lapsolver, lap, scipy, ...); the figures under "motmetrics" use scipy, its required dependency
+and so the solver of a plain `pip install motmetrics`. Solvers only differ on exact ties; the figures with
+every other installed solver are stored under "motmetrics_<solver>" to show where they differ.
 HOTA comes from TrackEval's own pipeline: MotChallenge2DBox dataset with BENCHMARK=MOT15 (no class or
 distractor preprocessing, gt rows with conf 0 removed) and metrics.HOTA, sequences combined by TrackEval.
 
@@ -47,7 +50,12 @@ def py(v):
     return v
 
 
-def run_motmetrics(mot_root, results_dir, seqs):
+def run_motmetrics(mot_root, results_dir, seqs, solver):
+    with mm.lap.set_default_solver(solver):
+        return _run_motmetrics(mot_root, results_dir, seqs)
+
+
+def _run_motmetrics(mot_root, results_dir, seqs):
     gts = {s: mm.io.loadtxt(os.path.join(mot_root, s, 'gt', 'gt.txt'), fmt='mot15-2D', min_confidence=1) for s in seqs}
     ts = {s: mm.io.loadtxt(os.path.join(results_dir, s + '.txt'), fmt='mot15-2D') for s in seqs}
     accs = [mm.utils.compare_to_groundtruth(gts[s], ts[s], 'iou', distth=0.5) for s in seqs]
@@ -114,14 +122,25 @@ def main():
                   if f.endswith('.txt') and os.path.isfile(os.path.join(a.mot_root, f[:-4], 'gt', 'gt.txt')))
     if not seqs:
         sys.exit('no result file with a matching gt in ' + a.results)
-    mmres = run_motmetrics(a.mot_root, a.results, seqs)
+    mmres = run_motmetrics(a.mot_root, a.results, seqs, 'scipy')
+    others = {s: run_motmetrics(a.mot_root, a.results, seqs, s)
+              for s in mm.lap.available_solvers if s != 'scipy'}
     teres = run_trackeval(a.mot_root, a.results, seqs)
     doc = {
-        'tools': {'motmetrics': mm.__version__, 'motmetrics_lap_solver': mm.lap.default_solver,
+        'tools': {'motmetrics': mm.__version__, 'motmetrics_solver': 'scipy',
+                  'motmetrics_other_solvers': sorted(others),
                   'trackeval': getattr(trackeval, '__version__', 'unknown'), 'numpy': np.__version__},
         'sequences': seqs,
-        'results': {name: {'motmetrics': mmres[name], 'trackeval_hota': teres[name]} for name in seqs + ['OVERALL']},
+        'results': {},
     }
+    for name in seqs + ['OVERALL']:
+        r = {'motmetrics': mmres[name], 'trackeval_hota': teres[name]}
+        for s, res in others.items():
+            r['motmetrics_' + s] = res[name]
+            diff = sorted(k for k in res[name] if json.dumps(res[name][k]) != json.dumps(mmres[name][k]))
+            if diff:
+                print('%s: py-motmetrics with %s differs from scipy in %s' % (name, s, ', '.join(diff)))
+        doc['results'][name] = r
     with open(a.out, 'w') as f:
         json.dump(doc, f, indent=1, sort_keys=True)
         f.write('\n')

@@ -53,9 +53,11 @@ import java.util.TreeSet;
  * site's convention); py-motmetrics prints the mean distance 1 − IoU ({@link MotMetrics#motpDistance()}).
  * The same id twice in one frame is refused ({@link DuplicateIdException}), as TrackEval refuses it;
  * py-motmetrics would count both boxes. Result frames beyond the sequence length are scored as false positives
- * (py-motmetrics' behaviour); TrackEval refuses such files. py-motmetrics uses the {@code lap} solver when
- * installed and SciPy otherwise: both are exact, so they differ from ours only when two assignments have exactly
- * the same cost.
+ * (py-motmetrics' behaviour); TrackEval refuses such files. Exact ties in the per-frame assignment (identical
+ * boxes under different ids) are broken as SciPy breaks them: py-motmetrics does so with SciPy, its required
+ * solver, but prefers the optional {@code lap} package when installed, which can break a tie the other way
+ * (one switch more or less; see the TieBreak parity fixture). On real tracker output the solvers agree.
+ * py-motmetrics' overall MOTP is NaN when one sequence has no match; ours is the mean over the matches.
  */
 public final class MotEvaluator {
     /** CLEAR MOT / identity match threshold on IoU (py-motmetrics distth 0.5 on 1 − IoU). */

@@ -15,6 +15,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
@@ -46,6 +47,12 @@ class MotParityTest {
             String seq = s.asText();
             tests.add(DynamicTest.dynamicTest(group + "/" + seq,
                     () -> compare(group + "/" + seq, doc.get("results").get(seq), score.sequences().get(seq))));
+            // on real tracker output there are no exact ties: py-motmetrics gives the same with lap as with SciPy
+            if (doc.get("results").get(seq).has("motmetrics_lap")) {
+                tests.add(DynamicTest.dynamicTest(group + "/" + seq + " (py-motmetrics with lap)",
+                        () -> compare(group + "/" + seq, doc.get("results").get(seq), score.sequences().get(seq),
+                                true, "motmetrics_lap")));
+            }
         }
         tests.add(DynamicTest.dynamicTest(group + "/OVERALL", () -> {
             assertEquals(doc.get("sequences").size(), score.sequences().size(), "sequences scored");
@@ -66,7 +73,16 @@ class MotParityTest {
 
     /** @param checkMotp false where py-motmetrics' overall MOTP is NaN because a sequence had no match */
     static void compare(String what, JsonNode expected, MotMetrics m, boolean checkMotp) {
-        JsonNode mm = expected.get("motmetrics");
+        compare(what, expected, m, checkMotp, "motmetrics");
+    }
+
+    /**
+     * @param mmKey "motmetrics" (py-motmetrics with SciPy, its required solver) or "motmetrics_lap" (with the
+     *              optional lap solver, which it prefers when installed)
+     */
+    static void compare(String what, JsonNode expected, MotMetrics m, boolean checkMotp, String mmKey) {
+        JsonNode mm = expected.get(mmKey);
+        assertTrue(mm != null, what + ": no " + mmKey + " block in expected.json");
         count(what, mm, "num_frames", m.numFrames());
         count(what, mm, "num_objects", m.numObjects());
         count(what, mm, "num_predictions", m.numPredictions());
