@@ -172,7 +172,6 @@ public final class MotEvaluator {
             }
             boolean[] oMasked = new boolean[no];
             boolean[] hMasked = new boolean[nh];
-            boolean[] matched = new boolean[no];
             if (no > 0 && nh > 0) {
                 // 1. carry forward last frame's correspondences still within the threshold
                 for (int i = 0; i < no; i++) {
@@ -184,7 +183,6 @@ public final class MotEvaluator {
                     }
                     if (j < 0 || Double.isNaN(d[i][j])) continue;
                     oMasked[i] = hMasked[j] = true;
-                    matched[i] = true;
                     tp++;
                     sumDistance += d[i][j];
                 }
@@ -202,13 +200,12 @@ public final class MotEvaluator {
                     tp++;
                     sumDistance += d[i][j];
                     oMasked[i] = hMasked[j] = true;
-                    matched[i] = true;
                     lastMatch.put(gi[i], hi[j]);
                 }
             }
             for (int i = 0; i < no; i++) {
                 if (!oMasked[i]) fn++;
-                trackedHistory.get(gi[i]).add(matched[i]);
+                trackedHistory.get(gi[i]).add(oMasked[i]);
             }
             for (int j = 0; j < nh; j++) if (!hMasked[j]) fp++;
         }

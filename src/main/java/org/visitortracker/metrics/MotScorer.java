@@ -43,7 +43,8 @@ public final class MotScorer {
      * Scores one result file against one gt file.
      *
      * @throws MotFormatException for a malformed line or a duplicate id in a frame (naming file and line)
-     * @throws NoSuchFileException-caused {@link UncheckedIOException} when a file is missing
+     * @throws UncheckedIOException when a file cannot be read; its cause is a {@link NoSuchFileException} when
+     *                              the file does not exist
      */
     public MotMetrics scoreFiles(Path gtFile, Path resultFile) {
         List<MotRow> gt = read(gtFile);
