@@ -6,6 +6,10 @@ import org.visitortracker.config.Settings;
 import org.visitortracker.core.analysis.GroundProjection;
 import org.visitortracker.core.detect.BackgroundModel;
 import org.visitortracker.core.detect.DetectorConfig;
+import org.visitortracker.core.detect.Detectors;
+import org.visitortracker.core.detect.ObjectDetector;
+import org.visitortracker.core.histogram.HistogramConfig;
+import org.visitortracker.core.histogram.HistogramExtractor;
 import org.visitortracker.core.geometry.Calibration;
 import org.visitortracker.core.geometry.Point2;
 import org.visitortracker.core.model.Detection;
@@ -32,8 +36,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
     private final TrackerConfig tracker;
     private final AnalysisConfig analysis;
     private final Calibration calibration;
-    private final int hueBins, satBins;
-    private final boolean histogramMask;
+    private final HistogramConfig histogram;
     private final int maxReconnects;
     private final long backoffMillis;
     private final double minScore;
@@ -47,9 +50,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
         detector = DetectorConfig.from(s);
         tracker = TrackerConfig.from(s);
         analysis = AnalysisConfig.from(s);
-        hueBins = s.getInt("histogram.hue-bins", 16, 1, 180);
-        satBins = s.getInt("histogram.saturation-bins", 16, 1, 256);
-        histogramMask = s.getBoolean("histogram.use-mask", true);
+        histogram = HistogramConfig.from(s);
         maxReconnects = s.getInt("source.max-reconnects", 5, 0, 1_000_000);
         backoffMillis = s.getInt("source.reconnect-backoff-ms", 500, 1, 600_000);
         minScore = s.getDouble("detections.min-score", 0, -1e9, 1e9);
@@ -149,19 +150,24 @@ public final class ConfiguredPipeline implements PipelineFactory {
         if (detections != null) {
             return frame -> detections.getOrDefault(frame.frame(), List.of());
         }
-        org.visitortracker.core.detect.ContourDetector d = new org.visitortracker.core.detect.ContourDetector(detector);
+        ObjectDetector d = Detectors.objects(detector, calibration);
         return new Stages.ObjectStage() {
             @Override
             public List<Detection> detect(FrameData f) {
+                // the background model said "no motion": nothing moves, nothing to find (as the paper's motion agent)
                 if (f.motionFraction() < detector.minMotionFraction()) return List.of();
-                return d.detect(f.frame(), MatCodec.mask(f));
+                return d.detect(f.frame(), MatCodec.bgr(f), MatCodec.mask(f));
             }
+
+            @Override
+            public void close() { d.close(); }
         };
     }
 
     @Override
     public Stages.AppearanceStage newAppearanceStage() {
-        return new HsvAppearance(hueBins, satBins, histogramMask);
+        HistogramExtractor h = new HistogramExtractor(histogram);
+        return (f, dets) -> f.hasPixels() ? h.extractAll(MatCodec.bgr(f), dets, f.mask() == null ? null : MatCodec.mask(f)) : null;
     }
 
     @Override
