@@ -124,6 +124,11 @@ public final class Settings {
         }
     }
 
+    /** Keys some component asked for (documented or not). */
+    public Set<String> usedKeys() {
+        return new TreeSet<>(used);
+    }
+
     /** Keys present in the file that no component asked for. */
     public Set<String> unknownKeys() {
         Set<String> unknown = new TreeSet<>(props.stringPropertyNames());

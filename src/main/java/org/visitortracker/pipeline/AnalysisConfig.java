@@ -42,7 +42,7 @@ public record AnalysisConfig(
                 s.getDouble(PREFIX + "speed-limit", 2.5, 0, 1e6),
                 s.getDouble(PREFIX + "speed-limit-pixels", 400, 0, 1e6),
                 s.getDouble(PREFIX + "speed-rearm-ratio", 0.8, 0, 1),
-                s.getInt(PREFIX + "kinematics-window", 5, 2, 1000),
+                s.getInt(PREFIX + "kinematics-window", 7, 2, 1000),
                 s.getDouble(PREFIX + "direction-min-speed", 0.02, 0, 1e6),
                 s.getDouble(PREFIX + "camera-height", 10, 0.1, 1000),
                 s.getDouble(PREFIX + "camera-tilt-degrees", 30, 0, 90),

@@ -64,7 +64,8 @@ public final class ConfiguredPipeline implements PipelineFactory {
                 : seq != null ? seq.name()
                 : baseName(spec.source());
         double f = seq != null ? seq.frameRate() : probe.fps();
-        if (!(f > 0)) f = s.getDouble("source.fps", 25, 0.1, 1000); // image folders carry no frame rate
+        double folderFps = s.getDouble("source.fps", 25, 0.1, 1000);
+        if (!(f > 0)) f = folderFps; // image folders carry no frame rate
         fps = f;
         width = probe != null ? probe.width() : seq.width();
         height = probe != null ? probe.height() : seq.height();

@@ -37,12 +37,25 @@ class SettingsTest {
         assertEquals(java.util.Set.of("analysis.sped-limit"), s.unknownKeys());
     }
 
+    static java.util.Set<String> fileKeys() {
+        java.util.Properties p = new java.util.Properties();
+        try (var r = java.nio.file.Files.newBufferedReader(java.nio.file.Path.of("agents.properties"))) {
+            p.load(r);
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+        return p.stringPropertyNames();
+    }
+
     @Test
     void everyDocumentedDefaultParses() {
         Settings s = Settings.load(java.nio.file.Path.of("agents.properties"));
         new org.visitortracker.pipeline.ConfiguredPipeline(
-                new org.visitortracker.pipeline.RunSpec(null, null, java.nio.file.Path.of("src/test/resources/seqinfo-small.ini"), null, 0), s);
+                new org.visitortracker.pipeline.RunSpec(null, java.nio.file.Path.of("src/test/resources/det-small.txt"), java.nio.file.Path.of("src/test/resources/seqinfo-small.ini"), null, 0), s);
         PlatformConfig.from(s);
         assertEquals(java.util.Set.of(), s.unknownKeys(), "agents.properties has keys no component reads");
+        java.util.Set<String> undocumented = new java.util.TreeSet<>(s.usedKeys());
+        undocumented.removeAll(fileKeys());
+        assertEquals(java.util.Set.of(), undocumented, "keys read but not documented in agents.properties");
     }
 }
