@@ -301,6 +301,7 @@ public abstract class VtAgent extends Agent {
         done.addReceiver(serviceType().equals(Protocol.SVC_CONTROL) ? getAID() : peer(Protocol.SVC_CONTROL));
         AclCodec.writeJson(done, new DoneReport(serviceType(), statistics()));
         deliver(done);
+        ctx.agentEnded(getLocalName());
     }
 
     public record DoneReport(String role, Map<String, Object> statistics) {}

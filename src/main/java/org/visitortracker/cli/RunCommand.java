@@ -65,6 +65,10 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
     @Option(names = "--no-agents", description = "Run the same core in one thread, without agents (the paper's 'without MAS').")
     boolean noAgents;
 
+    @Option(names = "--agents", split = ",", paramLabel = "ROLE,...",
+            description = "Roles to host in this JVM (default all); the others join from other hosts with 'visitor-tracker join'.")
+    java.util.List<String> agents;
+
     @Option(names = "--verbose", description = "Let JADE and OpenCV log at INFO.")
     boolean verbose;
 
@@ -149,7 +153,15 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
         Platform platform = Platform.start(cfg);
         try {
             if (gui) platform.startGui();
-            platform.startTracker(ctx);
+            if (agents == null) {
+                platform.startTracker(ctx);
+            } else {
+                for (String home : java.util.List.of("control", "histogram", "count", "tracking", "prediction")) {
+                    if (!agents.contains(home)) throw new IllegalArgumentException("--agents must include " + home + " (it stays with the main container)");
+                }
+                platform.startTracker(ctx, agents);
+                System.err.println("visitor-tracker: waiting for the other roles to join " + cfg.host() + ":" + cfg.port());
+            }
             Map<String, Map<String, Object>> roles = ctx.done().get();
             if (gui && keepOpen) {
                 System.err.println("visitor-tracker: run finished; the platform stays open (Ctrl-C to quit)");

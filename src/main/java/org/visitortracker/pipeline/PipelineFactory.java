@@ -49,7 +49,8 @@ public interface PipelineFactory {
         AnalysisConfig a = analysis();
         // Without a ground plane speeds are in pixels per second, with a limit of their own.
         double limit = groundProjection() != null ? a.speedLimit() : a.speedLimitPixels();
-        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), limit, a.speedRearmRatio());
+        int sustain = (int) Math.max(1, Math.round(a.speedAlarmSeconds() * frameRate()));
+        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), limit, a.speedRearmRatio(), sustain);
     }
 
     default DirectionEstimator newDirectionEstimator() {

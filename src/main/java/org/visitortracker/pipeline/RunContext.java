@@ -54,6 +54,21 @@ public final class RunContext {
     /** Statistics of every role, keyed by DF service type, once the control agent saw every role end. */
     public CompletableFuture<Map<String, Map<String, Object>>> done() { return done; }
 
+    private final java.util.Set<String> awaitedLocal = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    /**
+     * For a container that joins a platform (no control agent here): complete once these locally hosted
+     * agents (by local name) have all ended.
+     */
+    public void completeWhenEnded(java.util.Collection<String> localAgents) {
+        awaitedLocal.addAll(localAgents);
+    }
+
+    /** An agent of this JVM has ended its part of the dataflow. */
+    public void agentEnded(String localName) {
+        if (awaitedLocal.remove(localName) && awaitedLocal.isEmpty()) done.complete(Map.of());
+    }
+
     public void complete(Map<String, Map<String, Object>> statistics) {
         done.complete(new TreeMap<>(statistics));
     }

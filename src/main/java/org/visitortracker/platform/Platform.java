@@ -89,11 +89,42 @@ public final class Platform implements AutoCloseable {
         return container;
     }
 
+    /**
+     * A peripheral container in this JVM joining the main container at {@code mainHost:mainPort}: how agents
+     * spread over hosts (JADE's own IMTP carries their messages; we write no transport of our own).
+     */
+    public static Platform join(PlatformConfig cfg, String mainHost, int mainPort) {
+        Runtime rt = Runtime.instance();
+        rt.setCloseVM(false);
+        ProfileImpl p = new ProfileImpl(mainHost, mainPort, cfg.platformName(), false);
+        p.setParameter(Profile.LOCAL_HOST, cfg.host());
+        p.setParameter(Profile.LOCAL_PORT, Integer.toString(cfg.port()));
+        if (cfg.loopbackOnly()) {
+            p.setParameter("jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly", "true");
+            p.setParameter("detect-main", "false");
+        }
+        p.setParameter(Profile.FILE_DIR, System.getProperty("java.io.tmpdir") + "/");
+        AgentContainer c = rt.createAgentContainer(p);
+        if (c == null) {
+            throw new IllegalStateException("cannot join the JADE main container at " + mainHost + ":" + mainPort);
+        }
+        return new Platform(c);
+    }
+
     /** Starts every role agent with the run context. */
     public List<AgentController> startTracker(RunContext ctx) {
+        return startTracker(ctx, AGENTS.keySet());
+    }
+
+    /** Starts the named role agents (a subset, when the others live in another container). */
+    public List<AgentController> startTracker(RunContext ctx, java.util.Collection<String> names) {
         List<AgentController> started = new ArrayList<>();
+        for (String n : names) {
+            if (!AGENTS.containsKey(n)) throw new IllegalArgumentException("no agent role '" + n + "'; roles: " + AGENTS.keySet());
+        }
         try {
             for (Map.Entry<String, Class<?>> e : AGENTS.entrySet()) {
+                if (!names.contains(e.getKey())) continue;
                 AgentController a = container.createNewAgent(e.getKey(), e.getValue().getName(), new Object[] {ctx});
                 a.start();
                 started.add(a);

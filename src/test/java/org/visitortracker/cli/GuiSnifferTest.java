@@ -49,7 +49,9 @@ class GuiSnifferTest {
             ProcessBuilder sb = new ProcessBuilder("xdotool", "search", "--sync", "--name", "[Ss]niffer").redirectErrorStream(true);
             sb.environment().put("DISPLAY", ":" + DISPLAY);
             Process search = sb.start();
-            boolean found = search.waitFor(3, TimeUnit.MINUTES);
+            // wait for the window, but not for a run that already died
+            boolean found = false;
+            for (int i = 0; i < 180 && !found && run.isAlive(); i++) found = search.waitFor(1, TimeUnit.SECONDS);
             String ids = new String(search.getInputStream().readAllBytes()).trim();
             if (!found) search.destroyForcibly();
             assertTrue(found && search.exitValue() == 0 && !ids.isEmpty(),

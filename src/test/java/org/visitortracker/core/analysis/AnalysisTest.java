@@ -38,6 +38,23 @@ class AnalysisTest {
     }
 
     @Test
+    void aOneFrameJumpIsNoRunnerButASustainedRunIs() {
+        SpeedEstimator s = new SpeedEstimator(10, 3, 2.0, 0.8, 5);
+        int alarms = 0, alarmFrame = -1;
+        double x = 0;
+        for (int f = 1; f <= 60; f++) {
+            x += f == 10 ? 1.5 : f > 30 ? 0.4 : 0.1; // a 1.5 m jump at frame 10, running from frame 31
+            var r = s.update(ground(1, f, x, 0));
+            if (r.alarm().isPresent()) {
+                alarms++;
+                alarmFrame = f;
+            }
+        }
+        assertEquals(1, alarms);
+        assertTrue(alarmFrame > 30 && alarmFrame <= 40, "alarm at " + alarmFrame);
+    }
+
+    @Test
     void jitterDoesNotMakeAStandingVisitorFast() {
         // 3 cm of foot-point jitter at 7 fps, as a detector gives on PETS09
         SpeedEstimator s = new SpeedEstimator(7, 5, 2.0, 0.8);
