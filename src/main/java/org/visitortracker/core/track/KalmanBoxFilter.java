@@ -12,25 +12,35 @@ import org.visitortracker.core.model.BoundingBox;
  * changes quadratically with distance and SORT's area velocity can drive the predicted area
  * negative (its code has a guard for that); height changes linearly with distance, and the aspect
  * is nearly constant. The noise standard deviations are proportional to the box height, as in
- * Deep SORT (Wojke et al. 2017), so the same two parameters suit 640x480 and 1920x1080 sequences
- * and near and far people alike.
+ * Deep SORT (Wojke et al. 2017), so the same parameters suit 640x480 and 1920x1080 sequences
+ * and near and far people alike. Departure from Deep SORT: the measurement noise has its own weight,
+ * and the aspect is trusted far more (std 0.02 instead of 0.1): Faster R-CNN's aspect is steady, and
+ * a sluggish aspect made the written boxes miss the 0.5 IoU of the evaluation.
  */
 public final class KalmanBoxFilter {
     private static final int N = 8;
     private final double posWeight;
     private final double velWeight;
+    private final double measWeight;
+    private final double aspectStd;
     private SimpleMatrix x;
     private SimpleMatrix p;
     private static final SimpleMatrix F = transition();
     private static final SimpleMatrix H = measurement();
 
     /**
-     * @param posWeight position noise std as a fraction of the height (Deep SORT: 1/20)
-     * @param velWeight velocity noise std as a fraction of the height per frame (Deep SORT: 1/160)
+     * @param posWeight  process noise std of centre and height per frame, as a fraction of the height
+     *                   (Deep SORT: 1/20)
+     * @param velWeight  process noise std of the rates per frame, as a fraction of the height (Deep SORT: 1/160)
+     * @param measWeight measurement noise std of centre and height, as a fraction of the height
+     *                   (Deep SORT uses posWeight)
+     * @param aspectStd  measurement noise std of the aspect w/h (Deep SORT: 0.1)
      */
-    public KalmanBoxFilter(BoundingBox box, double posWeight, double velWeight) {
+    public KalmanBoxFilter(BoundingBox box, double posWeight, double velWeight, double measWeight, double aspectStd) {
         this.posWeight = posWeight;
         this.velWeight = velWeight;
+        this.measWeight = measWeight;
+        this.aspectStd = aspectStd;
         double[] z = toMeasurement(box);
         x = new SimpleMatrix(N, 1);
         for (int i = 0; i < 4; i++) x.set(i, 0, z[i]);
@@ -80,7 +90,7 @@ public final class KalmanBoxFilter {
         SimpleMatrix z = new SimpleMatrix(4, 1);
         for (int i = 0; i < 4; i++) z.set(i, 0, zArr[i]);
         double h = Math.max(x.get(3), 1);
-        SimpleMatrix r = diag(new double[]{posWeight * h, posWeight * h, 1e-1, posWeight * h});
+        SimpleMatrix r = diag(new double[]{measWeight * h, measWeight * h, aspectStd, measWeight * h});
         SimpleMatrix s = H.mult(p).mult(H.transpose()).plus(r);
         SimpleMatrix k = p.mult(H.transpose()).mult(s.invert());
         x = x.plus(k.mult(z.minus(H.mult(x))));
@@ -89,7 +99,7 @@ public final class KalmanBoxFilter {
 
     /** Replace the position and size, keep a velocity estimate (pixels per frame of the centre). */
     public void reset(BoundingBox box, double vx, double vy) {
-        KalmanBoxFilter fresh = new KalmanBoxFilter(box, posWeight, velWeight);
+        KalmanBoxFilter fresh = new KalmanBoxFilter(box, posWeight, velWeight, measWeight, aspectStd);
         x = fresh.x;
         p = fresh.p;
         x.set(4, vx);

@@ -27,6 +27,8 @@ public record TrackerConfig(
         double searchAppearanceWeight,
         double kalmanPositionNoise,
         double kalmanVelocityNoise,
+        double kalmanMeasurementNoise,
+        double kalmanAspectNoise,
         boolean interpolate,
         double interpolateMaxGapSeconds) {
 
@@ -58,6 +60,12 @@ public record TrackerConfig(
         if (!(kalmanVelocityNoise > 0 && kalmanVelocityNoise <= 10)) {
             throw new ConfigException(PREFIX + "kalman-velocity-noise", kalmanVelocityNoise + " is out of range; allowed above 0 up to 10");
         }
+        if (!(kalmanMeasurementNoise > 0 && kalmanMeasurementNoise <= 10)) {
+            throw new ConfigException(PREFIX + "kalman-measurement-noise", kalmanMeasurementNoise + " is out of range; allowed above 0 up to 10");
+        }
+        if (!(kalmanAspectNoise > 0 && kalmanAspectNoise <= 10)) {
+            throw new ConfigException(PREFIX + "kalman-aspect-noise", kalmanAspectNoise + " is out of range; allowed above 0 up to 10");
+        }
         range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
     }
 
@@ -79,18 +87,20 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "histogram-alpha", 0.3, 0, 1),
                 s.getDouble(PREFIX + "iou-threshold", 0.3, 0, 1),
                 s.getInt(PREFIX + "min-hits", 3, 1, 100),
-                s.getInt(PREFIX + "max-age", 1, 0, 1000),
-                s.getDouble(PREFIX + "high-score", 0.6, 0, 1),
+                s.getInt(PREFIX + "max-age", 3, 0, 1000),
+                s.getDouble(PREFIX + "high-score", 0.9, 0, 1),
                 s.getBoolean(PREFIX + "low-score-stage", true),
-                s.getDouble(PREFIX + "low-iou-threshold", 0.5, 0, 1),
+                s.getDouble(PREFIX + "low-iou-threshold", 0.3, 0, 1),
                 s.getDouble(PREFIX + "appearance-weight", 0.5, 0, 10),
-                s.getDouble(PREFIX + "search-seconds", 4, 0, 3600),
-                s.getDouble(PREFIX + "search-gate", 0.5, 0, 100),
-                s.getDouble(PREFIX + "search-gate-growth", 0.5, 0, 100),
+                s.getDouble(PREFIX + "search-seconds", 8, 0, 3600),
+                s.getDouble(PREFIX + "search-gate", 1.0, 0, 100),
+                s.getDouble(PREFIX + "search-gate-growth", 0.1, 0, 100),
                 s.getDouble(PREFIX + "search-size-ratio", 1.5, 1, 10),
                 s.getDouble(PREFIX + "search-appearance-weight", 1.0, 0, 10),
-                s.getDouble(PREFIX + "kalman-position-noise", 1.0 / 20, 0, 10),
+                s.getDouble(PREFIX + "kalman-position-noise", 0.025, 0, 10),
                 s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
+                s.getDouble(PREFIX + "kalman-measurement-noise", 0.0375, 0, 10),
+                s.getDouble(PREFIX + "kalman-aspect-noise", 0.02, 0, 10),
                 s.getBoolean(PREFIX + "interpolate", false),
                 s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600));
     }

@@ -64,7 +64,7 @@ public final class VisitorTracker implements MultiObjectTracker {
     private final class Track {
         final int key;
         int id;
-        final KalmanBoxFilter kf;
+        KalmanBoxFilter kf;
         int hits;
         int misses;
         int lastFrame;
@@ -76,7 +76,8 @@ public final class VisitorTracker implements MultiObjectTracker {
 
         Track(int frame, Detection d, ColorHistogram app) {
             key = nextKey++;
-            kf = new KalmanBoxFilter(d.box(), cfg.kalmanPositionNoise(), cfg.kalmanVelocityNoise());
+            kf = new KalmanBoxFilter(d.box(), cfg.kalmanPositionNoise(), cfg.kalmanVelocityNoise(),
+                    cfg.kalmanMeasurementNoise(), cfg.kalmanAspectNoise());
             predictedTo = frame;
             observe(frame, d, app, false);
         }
@@ -167,9 +168,16 @@ public final class VisitorTracker implements MultiObjectTracker {
             }
         }
 
+        // The search also sees detections that only continue an unconfirmed track: a visitor coming back
+        // from an occlusion outside the search gate is then still found once the gate has widened.
+        Map<Integer, Track> byKey = new HashMap<>();
+        for (Track t : active) byKey.put(t.key, t);
+        Set<Integer> tentativeDets = new HashSet<>();
+        for (AssociationStep.Match m : matches) if (!byKey.get(m.trackKey()).confirmed()) tentativeDets.add(m.detectionIndex());
         List<AssociationStep.UnmatchedDetection> unmatched = new ArrayList<>();
-        for (int d : high) {
-            if (!matchedDets.contains(d)) {
+        for (int d = 0; d < detections.size(); d++) {
+            boolean free = !matchedDets.contains(d) && detections.get(d).confidence() >= cfg.highScore();
+            if (free || tentativeDets.contains(d)) {
                 unmatched.add(new AssociationStep.UnmatchedDetection(d, detections.get(d),
                         appearances == null ? null : appearances.get(d)));
             }
@@ -194,18 +202,50 @@ public final class VisitorTracker implements MultiObjectTracker {
 
         Map<Integer, Track> byKey = new HashMap<>();
         for (Track t : active) byKey.put(t.key, t);
+        Set<Integer> open = new HashSet<>();
+        for (AssociationStep.UnmatchedDetection u : step.unmatched()) open.add(u.index());
+        Map<Integer, Track> claimed = new LinkedHashMap<>();
+        Set<Integer> claimedIds = new HashSet<>();
+        Set<Integer> newlyLostIds = new HashSet<>();
+        for (LostVisitor v : step.newlyLost()) newlyLostIds.add(v.id());
+        for (Recovery r : recoveries) {
+            if (!open.contains(r.detectionIndex())) {
+                throw new IllegalArgumentException("recovery of " + r.visitorId() + " names detection "
+                        + r.detectionIndex() + ", which is not an unmatched detection of frame " + frame);
+            }
+            Track t = lostTracks.get(r.visitorId());
+            if (t == null && newlyLostIds.contains(r.visitorId())) {
+                for (Track a : active) if (a.id == r.visitorId()) t = a;
+            }
+            // A search running in another agent may answer for a visitor that meanwhile departed: ignore it.
+            if (t == null || claimed.containsKey(r.detectionIndex()) || !claimedIds.add(t.id)) continue;
+            claimed.put(r.detectionIndex(), t);
+        }
+
         Set<Integer> matched = new HashSet<>();
+        Set<Integer> absorbed = new HashSet<>();
+        Set<Integer> usedDets = new HashSet<>();
         for (AssociationStep.Match m : step.matches()) {
             Track t = byKey.get(m.trackKey());
-            t.observe(frame, dets.get(m.detectionIndex()), apps == null ? null : apps.get(m.detectionIndex()), true);
+            int di = m.detectionIndex();
+            usedDets.add(di);
+            Track visitor = claimed.get(di);
+            if (visitor != null && !t.confirmed()) {
+                // The recovered visitor takes over the unconfirmed track's filter: it has the current velocity.
+                visitor.kf = t.kf;
+                visitor.kf.update(dets.get(di).box());
+                visitor.predictedTo = frame;
+                visitor.observe(frame, dets.get(di), apps == null ? null : apps.get(di), false);
+                absorbed.add(t.key);
+                continue;
+            }
+            t.observe(frame, dets.get(di), apps == null ? null : apps.get(di), true);
             matched.add(t.key);
             if (!t.confirmed() && (t.hits >= cfg.minHits() || warmUp)) confirm(t, born);
         }
-        Set<Integer> newlyLostIds = new HashSet<>();
-        for (LostVisitor v : step.newlyLost()) newlyLostIds.add(v.id());
         for (Iterator<Track> it = active.iterator(); it.hasNext(); ) {
             Track t = it.next();
-            if (matched.contains(t.key)) continue;
+            if (matched.contains(t.key) || claimedIds.contains(t.id) && t.confirmed()) continue;
             if (!t.confirmed()) {
                 it.remove();
             } else if (newlyLostIds.contains(t.id)) {
@@ -214,32 +254,25 @@ public final class VisitorTracker implements MultiObjectTracker {
                 lost.add(t.id);
             }
         }
-
-        Set<Integer> taken = new HashSet<>();
-        Set<Integer> open = new HashSet<>();
-        for (AssociationStep.UnmatchedDetection u : step.unmatched()) open.add(u.index());
-        for (Recovery r : recoveries) {
-            Track t = lostTracks.get(r.visitorId());
-            if (!open.contains(r.detectionIndex())) {
-                throw new IllegalArgumentException("recovery of " + r.visitorId() + " names detection "
-                        + r.detectionIndex() + ", which is not an unmatched detection of frame " + frame);
+        for (Map.Entry<Integer, Track> e : claimed.entrySet()) {
+            int di = e.getKey();
+            Track t = e.getValue();
+            if (!usedDets.contains(di)) {
+                Detection d = dets.get(di);
+                int gap = frame - t.lastFrame;
+                double vx = (d.box().centerX() - t.lastBox.centerX()) / gap;
+                double vy = (d.box().centerY() - t.lastBox.centerY()) / gap;
+                t.kf.reset(d.box(), vx, vy);
+                t.predictedTo = frame;
+                t.observe(frame, d, apps == null ? null : apps.get(di), false);
             }
-            // A search running in another agent may answer for a visitor that meanwhile departed: ignore it.
-            if (t == null || !taken.add(r.detectionIndex())) continue;
-            Detection d = dets.get(r.detectionIndex());
-            int gap = frame - t.lastFrame;
-            double vx = (d.box().centerX() - t.lastBox.centerX()) / gap;
-            double vy = (d.box().centerY() - t.lastBox.centerY()) / gap;
-            t.kf.reset(d.box(), vx, vy);
-            t.predictedTo = frame;
-            t.observe(frame, d, apps == null ? null : apps.get(r.detectionIndex()), false);
             lostTracks.remove(t.id);
-            active.add(t);
+            if (!active.contains(t)) active.add(t);
             recovered.add(t.id);
         }
 
         for (AssociationStep.UnmatchedDetection u : step.unmatched()) {
-            if (taken.contains(u.index())) continue;
+            if (claimed.containsKey(u.index()) || usedDets.contains(u.index())) continue;
             Track t = new Track(frame, u.detection(), u.appearance());
             active.add(t);
             if (warmUp || cfg.minHits() <= 1) confirm(t, born);
