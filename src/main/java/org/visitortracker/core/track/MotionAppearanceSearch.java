@@ -19,6 +19,9 @@ import java.util.Map;
  * holds), and when its height is within {@code search-size-ratio} of the last one. Cost = distance /
  * radius + search-appearance-weight * (1 - histogram correlation) when both histograms exist; the
  * assignment is exact (Hungarian) over all lost visitors and candidates of the frame.
+ * A detection outside the motion gate is still a candidate when both histograms exist and correlate
+ * at least {@code similarity-threshold} (re-entry elsewhere); cost 1 + appearance term, so any
+ * motion-consistent candidate wins. Visitors lost longer than {@code search-seconds} are not searched.
  */
 public final class MotionAppearanceSearch implements LostVisitorSearch {
     private final TrackerConfig cfg;
@@ -65,12 +68,14 @@ public final class MotionAppearanceSearch implements LostVisitorSearch {
         double[] c = expectedCentre(v, frame);
         double radius = h * (cfg.searchGate() + cfg.searchGateGrowth() * dt / frameRate);
         double d = Math.hypot(box.centerX() - c[0], box.centerY() - c[1]);
-        if (d > radius) return Double.NaN;
-        double cost = d / radius;
-        if (appearance != null && v.model() != null) {
-            cost += cfg.searchAppearanceWeight() * (1 - appearance.correlation(v.model()));
-        }
-        return cost;
+        double sim = appearance != null && v.model() != null ? appearance.correlation(v.model()) : Double.NaN;
+        double appearanceCost = Double.isNaN(sim) ? 0 : cfg.searchAppearanceWeight() * (1 - sim);
+        if (d <= radius) return d / radius + appearanceCost;
+        // Outside the motion gate (came back elsewhere, turned round while out of sight): only a
+        // histogram as similar as the paper's threshold brings the visitor back, ranked after every
+        // motion-consistent candidate.
+        if (!Double.isNaN(sim) && sim >= cfg.similarityThreshold()) return 1 + appearanceCost;
+        return Double.NaN;
     }
 
     @Override

@@ -1,0 +1,95 @@
+package org.visitortracker.core.track;
+
+import org.junit.jupiter.api.Test;
+import org.visitortracker.config.ConfigException;
+import org.visitortracker.config.Settings;
+
+import java.lang.reflect.RecordComponent;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+class TrackerConfigTest {
+
+    @Test
+    void defaults() {
+        TrackerConfig c = TrackerConfig.defaults();
+        assertEquals(TrackerConfig.Method.VISITOR, c.method());
+        assertEquals(0.8, c.similarityThreshold());
+        assertEquals(3, c.minHits());
+        assertEquals(3, c.maxAge());
+        assertFalse(c.interpolate());
+    }
+
+    @Test
+    void readsTrackerKeys() {
+        TrackerConfig c = TrackerConfig.from(Settings.of(Map.of(
+                "tracker.method", "paper", "tracker.similarity-threshold", "0.75",
+                "tracker.min-hits", "5", "tracker.low-score-stage", "false")));
+        assertEquals(TrackerConfig.Method.PAPER, c.method());
+        assertEquals(0.75, c.similarityThreshold());
+        assertEquals(5, c.minHits());
+        assertFalse(c.lowScoreStage());
+    }
+
+    @Test
+    void badValuesNameTheKeyAndTheRange() {
+        ConfigException e = assertThrows(ConfigException.class,
+                () -> TrackerConfig.from(Settings.of(Map.of("tracker.similarity-threshold", "1.5"))));
+        assertEquals("tracker.similarity-threshold", e.key());
+        assertTrue(e.getMessage().contains("-1.0 to 1.0"), e.getMessage());
+
+        e = assertThrows(ConfigException.class, () -> TrackerConfig.from(Settings.of(Map.of("tracker.method", "sort"))));
+        assertEquals("tracker.method", e.key());
+        assertTrue(e.getMessage().contains("visitor, paper"), e.getMessage());
+
+        e = assertThrows(ConfigException.class, () -> TrackerConfig.from(Settings.of(Map.of("tracker.histogram-alpha", "0"))));
+        assertEquals("tracker.histogram-alpha", e.key());
+        assertTrue(e.getMessage().contains("above 0 up to 1"), e.getMessage());
+    }
+
+    @Test
+    void compactConstructorValidatesToo() {
+        TrackerConfig d = TrackerConfig.defaults();
+        ConfigException e = assertThrows(ConfigException.class, () -> new TrackerConfig(d.method(), d.similarityThreshold(),
+                d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.maxAge(), d.highScore(), d.lowScoreStage(),
+                d.lowIouThreshold(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
+                d.searchSizeRatio(), d.searchAppearanceWeight(), d.kalmanPositionNoise(), d.kalmanVelocityNoise(),
+                d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.interpolate(), d.interpolateMaxGapSeconds()));
+        assertEquals("tracker.min-hits", e.key());
+        assertEquals("tracker.min-hits: 0 is out of range; allowed 1 to 100", e.getMessage());
+    }
+
+    @Test
+    void secondsToFrames() {
+        assertEquals(56, TrackerConfig.frames(8, 7));
+        assertEquals(240, TrackerConfig.frames(8, 30));
+    }
+
+    /** agents.properties documents exactly the keys TrackerConfig reads, with their defaults. */
+    @Test
+    void agentsPropertiesTrackerSectionMatchesTheRecord() throws Exception {
+        String base = System.getProperty("project.basedir", ".");
+        Path file = Path.of(base, "agents.properties");
+        assumeTrue(Files.exists(file), "agents.properties not found");
+        Set<String> documented = new TreeSet<>();
+        java.util.Properties p = new java.util.Properties();
+        try (var r = Files.newBufferedReader(file)) { p.load(r); }
+        for (String k : p.stringPropertyNames()) if (k.startsWith("tracker.")) documented.add(k);
+        Set<String> expected = new TreeSet<>();
+        for (RecordComponent rc : TrackerConfig.class.getRecordComponents()) {
+            expected.add("tracker." + rc.getName().replaceAll("([A-Z])", "-$1").toLowerCase());
+        }
+        assertEquals(expected, documented);
+        Settings s = Settings.load(file);
+        assertEquals(TrackerConfig.defaults(), TrackerConfig.from(s), "the documented values are the defaults");
+    }
+}

@@ -1,0 +1,128 @@
+package org.visitortracker.core.track;
+
+import org.junit.jupiter.api.Test;
+import org.visitortracker.config.Settings;
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.Detection;
+import org.visitortracker.core.model.TrackedObject;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+class VisitorTrackerTest extends MultiObjectTrackerContractTest {
+
+    @Override
+    MultiObjectTracker create(TrackerConfig cfg, LostVisitorSearch search) {
+        return new VisitorTracker(cfg, FPS, search);
+    }
+
+    @Override
+    LostVisitorSearch newSearch(TrackerConfig cfg) {
+        return new MotionAppearanceSearch(cfg, FPS);
+    }
+
+    private static TrackerConfig cfg(String... kv) {
+        Settings s = Settings.empty();
+        for (int i = 0; i < kv.length; i += 2) s = s.with(kv[i], kv[i + 1]);
+        return TrackerConfig.from(s);
+    }
+
+    @Test
+    void crossingPeopleWithoutHistogramsKeepTheirIds() {
+        // Boxes overlap up to IoU ~0.45 at the crossing; the filter's velocity keeps them apart.
+        SyntheticScene s = new SyntheticScene(3, 60)
+                .walk(1, 0, 0, 100, 8, 0, 1, 60)
+                .walk(2, 5, 480, 120, -8, 0, 1, 60)
+                .build(0.95);
+        Map<Integer, Set<Integer>> ids = s.idsPerPerson(s.run(create(), false, null));
+        assertEquals(1, ids.get(1).size(), ids.toString());
+        assertEquals(1, ids.get(2).size(), ids.toString());
+        assertNotEquals(ids.get(1), ids.get(2));
+    }
+
+    @Test
+    void anOcclusionGapIsBridgedByTheSearchOnMotionAlone() {
+        // 1.5 s behind a lamp post at 10 fps, walking on at the same speed.
+        SyntheticScene s = new SyntheticScene(4, 70).walk(1, 2, 20, 200, 5, 0.5, 1, 70).hide(25, 39).build(0.95);
+        List<TrackerUpdate> ups = new ArrayList<>();
+        Map<Integer, Set<Integer>> ids = s.idsPerPerson(s.run(create(), false, ups));
+        assertEquals(Set.of(1), ids.get(1));
+        assertTrue(ups.stream().anyMatch(u -> u.lost().contains(1)));
+        assertTrue(ups.stream().anyMatch(u -> u.recovered().contains(1)));
+
+        TrackerConfig noSearch = cfg("tracker.search-seconds", "0");
+        Map<Integer, Set<Integer>> without = s.idsPerPerson(s.run(new VisitorTracker(noSearch, FPS), false, null));
+        assertEquals(2, without.get(1).size(), "without the search the person comes back as a new visitor");
+    }
+
+    @Test
+    void someoneComingBackTheOtherWayIsRecognisedByHistogram() {
+        // Walks right out of view, comes back 3 s later walking left from the same border.
+        SyntheticScene s = new SyntheticScene(5, 100)
+                .walk(1, 6, 500, 100, 6, 0, 1, 30)
+                .walk(1, 6, 680, 100, -6, 0, 61, 100)
+                .walk(2, 12, 100, 300, 2, 0, 1, 100)
+                .build(0.95);
+        Map<Integer, Set<Integer>> with = s.idsPerPerson(s.run(create(), true, null));
+        assertEquals(1, with.get(1).size(), with.toString());
+        Map<Integer, Set<Integer>> without = s.idsPerPerson(s.run(create(), false, null));
+        assertEquals(2, without.get(1).size(), "motion alone cannot explain the turn: " + without);
+    }
+
+    @Test
+    void departsAfterTheSearchWindow() {
+        SyntheticScene s = new SyntheticScene(6, 200).walk(1, 1, 20, 20, 3, 0, 1, 20).build(0.95);
+        List<TrackerUpdate> ups = new ArrayList<>();
+        s.run(create(), false, ups);
+        TrackerConfig c = TrackerConfig.defaults();
+        int lostAt = ups.stream().filter(u -> u.lost().contains(1)).findFirst().orElseThrow().frame();
+        int departedAt = ups.stream().filter(u -> u.departed().contains(1)).findFirst().orElseThrow().frame();
+        assertEquals(20 + c.maxAge() + 1, lostAt);
+        assertEquals(20 + TrackerConfig.frames(c.searchSeconds(), FPS) + 1, departedAt);
+    }
+
+    @Test
+    void confirmationNeedsMinHitsAfterTheWarmUp() {
+        SyntheticScene s = new SyntheticScene(7, 40).walk(1, 1, 20, 20, 3, 0, 20, 40).build(0.95);
+        List<TrackedObject> out = s.run(create(), false, null);
+        int first = out.stream().mapToInt(TrackedObject::frame).min().orElseThrow();
+        assertEquals(20 + TrackerConfig.defaults().minHits() - 1, first);
+    }
+
+    @Test
+    void lowScoreDetectionsExtendTracksButNeverStartOne() {
+        VisitorTracker t = new VisitorTracker(TrackerConfig.defaults(), FPS);
+        List<TrackedObject> out = new ArrayList<>();
+        for (int f = 1; f <= 30; f++) {
+            double score = f <= 10 ? 0.99 : 0.6;
+            List<Detection> d = new ArrayList<>();
+            d.add(new Detection(f, new BoundingBox(10 + 3 * f, 50, 40, 100), score));
+            d.add(new Detection(f, new BoundingBox(400, 300 + f, 40, 100), 0.6)); // a lone weak box
+            out.addAll(t.update(f, d, null).tracked());
+        }
+        assertEquals(Set.of(1), out.stream().filter(o -> o.frame() > 10).map(TrackedObject::visitorId).collect(java.util.stream.Collectors.toSet()));
+        assertEquals(30, out.stream().filter(o -> o.visitorId() == 1).count());
+        assertTrue(out.stream().noneMatch(o -> o.box().x() > 300));
+    }
+
+    @Test
+    void offlineInterpolationFillsTheGapOfARecoveredVisitor() {
+        SyntheticScene s = new SyntheticScene(8, 50).walk(1, 2, 20, 200, 5, 0, 1, 50).hide(20, 26).build(0.95);
+        VisitorTracker t = new VisitorTracker(cfg("tracker.interpolate", "true"), FPS);
+        List<TrackedObject> out = new ArrayList<>();
+        for (int f = 1; f <= s.frames; f++) out.addAll(t.update(f, s.detections.get(f), null).tracked());
+        List<TrackedObject> extra = t.finish();
+        assertEquals(7, extra.size());
+        for (TrackedObject o : extra) {
+            assertEquals(1, o.visitorId());
+            SyntheticScene.Person p = s.people.get(0);
+            assertTrue(p.box(o.frame()).iou(o.box()) > 0.7, o.toString());
+        }
+    }
+}
