@@ -15,7 +15,9 @@ import org.visitortracker.core.model.BoundingBox;
  * Deep SORT (Wojke et al. 2017), so the same parameters suit 640x480 and 1920x1080 sequences
  * and near and far people alike. Departure from Deep SORT: the measurement noise has its own weight,
  * and the aspect is trusted far more (std 0.02 instead of 0.1): Faster R-CNN's aspect is steady, and
- * a sluggish aspect made the written boxes miss the 0.5 IoU of the evaluation.
+ * a sluggish aspect made the written boxes miss the 0.5 IoU of the evaluation. The height may change
+ * less per frame than the centre (height-factor 0.3): a person's height changes slowly with distance,
+ * while the detector's height jitters.
  */
 public final class KalmanBoxFilter {
     private static final int N = 8;
@@ -23,6 +25,7 @@ public final class KalmanBoxFilter {
     private final double velWeight;
     private final double measWeight;
     private final double aspectStd;
+    private final double heightFactor;
     private SimpleMatrix x;
     private SimpleMatrix p;
     private static final SimpleMatrix F = transition();
@@ -35,8 +38,11 @@ public final class KalmanBoxFilter {
      * @param measWeight measurement noise std of centre and height, as a fraction of the height
      *                   (Deep SORT uses posWeight)
      * @param aspectStd  measurement noise std of the aspect w/h (Deep SORT: 0.1)
+     * @param heightFactor process noise of the height and its rate relative to the centre's (Deep SORT: 1)
      */
-    public KalmanBoxFilter(BoundingBox box, double posWeight, double velWeight, double measWeight, double aspectStd) {
+    public KalmanBoxFilter(BoundingBox box, double posWeight, double velWeight, double measWeight, double aspectStd,
+                           double heightFactor) {
+        this.heightFactor = heightFactor;
         this.posWeight = posWeight;
         this.velWeight = velWeight;
         this.measWeight = measWeight;
@@ -76,8 +82,8 @@ public final class KalmanBoxFilter {
     /** Advance one frame. */
     public void predict() {
         double h = Math.max(x.get(3), 1);
-        double[] std = {posWeight * h, posWeight * h, 1e-2, posWeight * h,
-                velWeight * h, velWeight * h, 1e-5, velWeight * h};
+        double[] std = {posWeight * h, posWeight * h, 1e-2, heightFactor * posWeight * h,
+                velWeight * h, velWeight * h, 1e-5, heightFactor * velWeight * h};
         x = F.mult(x);
         p = F.mult(p).mult(F.transpose()).plus(diag(std));
         // A box cannot shrink through zero; stop the shrinking instead of flipping it.
@@ -99,7 +105,7 @@ public final class KalmanBoxFilter {
 
     /** Replace the position and size, keep a velocity estimate (pixels per frame of the centre). */
     public void reset(BoundingBox box, double vx, double vy) {
-        KalmanBoxFilter fresh = new KalmanBoxFilter(box, posWeight, velWeight, measWeight, aspectStd);
+        KalmanBoxFilter fresh = new KalmanBoxFilter(box, posWeight, velWeight, measWeight, aspectStd, heightFactor);
         x = fresh.x;
         p = fresh.p;
         x.set(4, vx);

@@ -29,6 +29,7 @@ public record TrackerConfig(
         double kalmanVelocityNoise,
         double kalmanMeasurementNoise,
         double kalmanAspectNoise,
+        double kalmanHeightFactor,
         boolean interpolate,
         double interpolateMaxGapSeconds) {
 
@@ -66,6 +67,9 @@ public record TrackerConfig(
         if (!(kalmanAspectNoise > 0 && kalmanAspectNoise <= 10)) {
             throw new ConfigException(PREFIX + "kalman-aspect-noise", kalmanAspectNoise + " is out of range; allowed above 0 up to 10");
         }
+        if (!(kalmanHeightFactor > 0 && kalmanHeightFactor <= 10)) {
+            throw new ConfigException(PREFIX + "kalman-height-factor", kalmanHeightFactor + " is out of range; allowed above 0 up to 10");
+        }
         range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
     }
 
@@ -101,6 +105,7 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
                 s.getDouble(PREFIX + "kalman-measurement-noise", 0.0375, 0, 10),
                 s.getDouble(PREFIX + "kalman-aspect-noise", 0.02, 0, 10),
+                s.getDouble(PREFIX + "kalman-height-factor", 0.3, 0, 10),
                 s.getBoolean(PREFIX + "interpolate", false),
                 s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600));
     }

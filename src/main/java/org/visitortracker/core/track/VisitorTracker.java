@@ -77,7 +77,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         Track(int frame, Detection d, ColorHistogram app) {
             key = nextKey++;
             kf = new KalmanBoxFilter(d.box(), cfg.kalmanPositionNoise(), cfg.kalmanVelocityNoise(),
-                    cfg.kalmanMeasurementNoise(), cfg.kalmanAspectNoise());
+                    cfg.kalmanMeasurementNoise(), cfg.kalmanAspectNoise(), cfg.kalmanHeightFactor());
             predictedTo = frame;
             observe(frame, d, app, false);
         }

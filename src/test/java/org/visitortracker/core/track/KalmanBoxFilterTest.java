@@ -12,7 +12,8 @@ class KalmanBoxFilterTest {
 
     private static KalmanBoxFilter filter(BoundingBox b) {
         TrackerConfig c = TrackerConfig.defaults();
-        return new KalmanBoxFilter(b, c.kalmanPositionNoise(), c.kalmanVelocityNoise(), c.kalmanMeasurementNoise(), c.kalmanAspectNoise());
+        return new KalmanBoxFilter(b, c.kalmanPositionNoise(), c.kalmanVelocityNoise(), c.kalmanMeasurementNoise(), c.kalmanAspectNoise(),
+                c.kalmanHeightFactor());
     }
 
     @Test
