@@ -52,7 +52,7 @@ public class MotionDetectionAgent extends VtAgent {
         PipelineFactory f = ctx.factory();
         int max = f.maxFrames();
         try (Stages.FrameReader frames = f.openFrames(); Stages.MotionStage motion = f.newMotionStage()) {
-            Mat bgr = new Mat();
+            Mat bgr = frames == null ? null : new Mat(); // no native OpenCV needed for boxes alone
             for (int k = 1; !stopping && (max <= 0 || k <= max); k++) {
                 FrameData data;
                 if (frames == null) {
@@ -67,8 +67,8 @@ public class MotionDetectionAgent extends VtAgent {
             post(new EndOfStream(frames == null ? 0 : frames.reconnects()));
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-        } catch (RuntimeException e) {
-            fail(e);
+        } catch (RuntimeException | Error e) {
+            fail(e); // a dead reader thread would otherwise leave the run waiting for ever
         }
     }
 

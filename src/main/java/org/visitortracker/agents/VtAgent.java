@@ -89,6 +89,16 @@ public abstract class VtAgent extends Agent {
 
     @Override
     protected final void setup() {
+        try {
+            start();
+        } catch (RuntimeException | LinkageError e) {
+            // JADE would only log it and the run would wait for this role for ever: fail the run instead.
+            if (ctx != null) ctx.fail(getLocalName(), e);
+            doDelete();
+        }
+    }
+
+    private void start() {
         Object[] args = getArguments();
         if (args == null || args.length == 0 || !(args[0] instanceof RunContext rc)) {
             throw new IllegalStateException(getLocalName() + " needs a RunContext as first argument");

@@ -167,6 +167,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
 
     @Override
     public Stages.AppearanceStage newAppearanceStage() {
+        if (spec.source() == null) return (f, dets) -> null; // boxes alone: no pixels, no histograms
         HistogramExtractor h = new HistogramExtractor(histogram);
         return (f, dets) -> f.hasPixels() ? h.extractAll(MatCodec.bgr(f), dets, f.mask() == null ? null : MatCodec.mask(f)) : null;
     }

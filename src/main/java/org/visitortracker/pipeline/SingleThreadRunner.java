@@ -50,7 +50,7 @@ public final class SingleThreadRunner {
         int max = f.maxFrames();
         try (Stages.FrameReader reader = f.openFrames(); Stages.MotionStage motion = f.newMotionStage();
              Stages.ObjectStage objects = f.newObjectStage()) {
-            Mat bgr = new Mat();
+            Mat bgr = reader == null ? null : new Mat();
             for (int k = 1; max <= 0 || k <= max; k++) {
                 FrameData data;
                 if (reader == null) {
