@@ -140,6 +140,38 @@ class AgentPipelineTest {
         assertTrue(reply.contains("\"present\""), reply);
     }
 
+    /** Nothing of this JVM listens beyond loopback: every LISTEN socket it owns is bound to 127.0.0.1 or ::1. */
+    @Test
+    void nothingListensBeyondLoopback() throws Exception {
+        assumeTrue(Files.isDirectory(Path.of("/proc/self/fd")), "Linux /proc needed");
+        Set<String> inodes = new java.util.HashSet<>();
+        try (var fds = Files.list(Path.of("/proc/self/fd"))) {
+            for (Path fd : (Iterable<Path>) fds::iterator) {
+                try {
+                    String t = Files.readSymbolicLink(fd).toString();
+                    if (t.startsWith("socket:[")) inodes.add(t.substring(8, t.length() - 1));
+                } catch (java.io.IOException gone) {
+                    // closed while listing
+                }
+            }
+        }
+        int listening = 0;
+        for (String table : List.of("/proc/self/net/tcp", "/proc/self/net/tcp6")) {
+            Path f = Path.of(table);
+            if (!Files.exists(f)) continue;
+            for (String line : Files.readAllLines(f).subList(1, Files.readAllLines(f).size())) {
+                String[] c = line.trim().split("\\s+");
+                if (!c[3].equals("0A") || !inodes.contains(c[9])) continue; // 0A = LISTEN
+                listening++;
+                String addr = c[1].substring(0, c[1].indexOf(':'));
+                boolean loopback = addr.equals("0100007F") || addr.equals("00000000000000000000000001000000")
+                        || addr.equals("0000000000000000FFFF00000100007F"); // 127.0.0.1, ::1, ::ffff:127.0.0.1
+                assertTrue(loopback, "a socket of ours listens on " + c[1] + " (" + table + ")");
+            }
+        }
+        assertTrue(listening >= 1, "the JADE main container should listen (on loopback)");
+    }
+
     static int count(Connection c, String sql) throws Exception {
         try (ResultSet rs = c.createStatement().executeQuery(sql)) {
             rs.next();

@@ -1,0 +1,101 @@
+package org.visitortracker.ratchet;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import org.junit.jupiter.api.Test;
+import org.visitortracker.config.Settings;
+import org.visitortracker.metrics.MotMetrics;
+import org.visitortracker.metrics.MotScorer;
+import org.visitortracker.pipeline.ConfiguredPipeline;
+import org.visitortracker.pipeline.RunContext;
+import org.visitortracker.pipeline.RunSpec;
+import org.visitortracker.pipeline.SingleThreadRunner;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.TreeMap;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+/**
+ * The metrics ratchet (after norfair's): the default configuration is run on every shared MOT15
+ * sequence with ground truth (Faster R-CNN boxes alone) and on PETS09-S2L1 from the demo video, scored,
+ * and compared with the checked-in baseline {@code src/test/resources/ratchet/baseline.json}. A figure
+ * more than {@link #TOLERANCE} below its baseline fails the build. After an improvement, raise the
+ * baseline: {@code mvn test -Dtest=MetricsRatchetTest -Dratchet.update=true}, and commit it.
+ */
+class MetricsRatchetTest {
+    static final double TOLERANCE = 0.002;
+    static final Path BASELINE = Path.of("src/test/resources/ratchet/baseline.json");
+    static final List<String> SEQUENCES = List.of("ADL-Rundle-8", "ETH-Pedcross2", "ETH-Sunnyday", "KITTI-17",
+            "PETS09-S2L1", "TUD-Campus", "TUD-Stadtmitte");
+    static final List<String> FIGURES = List.of("MOTA", "IDF1", "HOTA");
+
+    @Test
+    void noFigureFallsBelowItsBaseline() throws Exception {
+        Path root = Path.of(System.getProperty("mot.root", "../shared/mot15/train"));
+        assumeTrue(Files.isDirectory(root), "MOT15 not found at " + root);
+        Settings settings = Settings.load(Path.of("agents.properties"));
+        Path out = Files.createTempDirectory("vt-ratchet");
+        Map<String, Map<String, Double>> measured = new TreeMap<>();
+        MotScorer scorer = new MotScorer();
+        List<MotMetrics> detOnly = new ArrayList<>();
+        for (String seq : SEQUENCES) {
+            Path dir = root.resolve(seq);
+            Path res = out.resolve("det").resolve(seq + ".txt");
+            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(null, dir.resolve("det/det.txt"), dir.resolve("seqinfo.ini"), seq, 0), settings);
+            SingleThreadRunner.run(new RunContext(p, null, res, null));
+            MotMetrics m = scorer.scoreFiles(dir.resolve("gt/gt.txt"), res);
+            detOnly.add(m);
+            measured.put("det/" + seq, figures(m));
+        }
+        measured.put("det/OVERALL", figures(MotMetrics.combine(detOnly)));
+        Path video = Path.of("data/vtest.avi");
+        if (Files.isRegularFile(video)) {
+            Path res = out.resolve("video").resolve("PETS09-S2L1.txt");
+            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(video.toString(), null, null, "PETS09-S2L1", 0), settings);
+            SingleThreadRunner.run(new RunContext(p, null, res, null));
+            measured.put("video/PETS09-S2L1", figures(scorer.scoreFiles(root.resolve("PETS09-S2L1/gt/gt.txt"), res)));
+        }
+
+        ObjectMapper json = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+        if (Boolean.getBoolean("ratchet.update")) {
+            json.writeValue(BASELINE.toFile(), measured);
+            System.out.println("ratchet baseline written to " + BASELINE);
+            return;
+        }
+        assertTrue(Files.isRegularFile(BASELINE), "no baseline; write one with -Dratchet.update=true");
+        @SuppressWarnings("unchecked")
+        Map<String, Map<String, Double>> baseline = json.readValue(BASELINE.toFile(), Map.class);
+        List<String> regressions = new ArrayList<>(), improvements = new ArrayList<>();
+        StringBuilder table = new StringBuilder(String.format(Locale.ROOT, "%-22s %8s %8s %8s%n", "run", "MOTA", "IDF1", "HOTA"));
+        for (Map.Entry<String, Map<String, Double>> e : measured.entrySet()) {
+            Map<String, Double> base = baseline.get(e.getKey());
+            table.append(String.format(Locale.ROOT, "%-22s %8.4f %8.4f %8.4f%n", e.getKey(),
+                    e.getValue().get("MOTA"), e.getValue().get("IDF1"), e.getValue().get("HOTA")));
+            if (base == null) continue;
+            for (String f : FIGURES) {
+                double now = e.getValue().get(f), was = ((Number) base.get(f)).doubleValue();
+                if (now < was - TOLERANCE) regressions.add(String.format(Locale.ROOT, "%s %s %.4f < baseline %.4f", e.getKey(), f, now, was));
+                if (now > was + 0.005) improvements.add(e.getKey() + " " + f);
+            }
+        }
+        System.out.print(table);
+        if (!improvements.isEmpty()) {
+            System.out.println("improved beyond the baseline (raise it with -Dratchet.update=true): " + improvements);
+        }
+        assertTrue(regressions.isEmpty(), "metrics regressed:\n" + String.join("\n", regressions) + "\n" + table);
+    }
+
+    static Map<String, Double> figures(MotMetrics m) {
+        Map<String, Object> j = m.toJsonMap();
+        Map<String, Double> f = new TreeMap<>();
+        for (String k : FIGURES) f.put(k, Math.round(((Number) j.get(k)).doubleValue() * 1e6) / 1e6);
+        return f;
+    }
+}
