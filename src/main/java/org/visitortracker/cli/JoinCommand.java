@@ -8,6 +8,7 @@ import org.visitortracker.pipeline.RunSpec;
 import org.visitortracker.platform.Platform;
 import org.visitortracker.platform.PlatformConfig;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 import java.nio.file.Files;
@@ -40,26 +41,8 @@ public final class JoinCommand implements Callable<Integer> {
     @Option(names = "--agents", required = true, split = ",", description = "Roles to host here, of " + "motion, search, position, speed, direction, depth.")
     List<String> agents;
 
-    @Option(names = "--source", description = "As for run: the source this host reads (the motion agent's camera).")
-    String source;
-
-    @Option(names = "--seqinfo", description = "As for run.")
-    Path seqinfo;
-
-    @Option(names = "--detections", description = "As for run.")
-    Path detections;
-
-    @Option(names = "--sequence-name", description = "As for run.")
-    String sequenceName;
-
-    @Option(names = "--max-frames", description = "As for run.")
-    int maxFrames;
-
-    @Option(names = "--config", description = "Configuration. Default: ./agents.properties when present.")
-    Path config;
-
-    @Option(names = "--set", description = "Override one configuration key (repeatable).")
-    Map<String, String> overrides = new LinkedHashMap<>();
+    @Mixin
+    RunOptions what = new RunOptions();
 
     @Override
     public Integer call() throws Exception {
@@ -72,13 +55,10 @@ public final class JoinCommand implements Callable<Integer> {
                     throw new IllegalArgumentException("--agents: '" + a + "' cannot leave the main container; allowed " + REMOTE_ROLES);
                 }
             }
-            Path file = config != null ? config : Files.isRegularFile(Path.of("agents.properties")) ? Path.of("agents.properties") : null;
-            Settings s = file == null ? Settings.empty() : Settings.load(file);
-            for (Map.Entry<String, String> e : overrides.entrySet()) s = s.with(e.getKey(), e.getValue());
-            String src = source == null && detections == null ? RunCommand.DEMO_VIDEO : source;
-            pipeline = new ConfiguredPipeline(new RunSpec(src, detections, seqinfo, sequenceName, maxFrames), s);
+            Settings s = what.settings();
+            pipeline = what.pipeline(s);
             cfg = PlatformConfig.from(s);
-            if (!s.unknownKeys().isEmpty()) throw new ConfigException(s.unknownKeys().iterator().next(), "unknown key");
+            RunOptions.rejectUnknownKeys(s);
         } catch (IllegalArgumentException e) {
             System.err.println("visitor-tracker: " + e.getMessage());
             return 2;

@@ -13,6 +13,7 @@ import org.visitortracker.platform.Platform;
 import org.visitortracker.platform.PlatformConfig;
 import org.visitortracker.store.VisitorStore;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 import java.io.IOException;
@@ -29,38 +30,19 @@ import java.util.concurrent.ExecutionException;
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = "Track the visitors of a video, image folder or camera with the JADE agents.")
 public final class RunCommand implements java.util.concurrent.Callable<Integer> {
-    static final String DEMO_VIDEO = "data/vtest.avi";
+    static final String DEMO_VIDEO = RunOptions.DEMO_VIDEO;
 
-    @Option(names = "--source", paramLabel = "FILE|DIR|URL",
-            description = "Video file, image folder (sorted by name) or camera URL (HTTP MJPEG, RTSP). Default: the demo video " + DEMO_VIDEO + ".")
-    String source;
+    @Mixin
+    RunOptions what = new RunOptions();
 
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder. Default: out/<name>/.")
     Path out;
-
-    @Option(names = "--config", paramLabel = "FILE", description = "Configuration. Default: ./agents.properties when present.")
-    Path config;
-
-    @Option(names = "--set", paramLabel = "KEY=VALUE", description = "Override one configuration key (repeatable).")
-    Map<String, String> overrides = new LinkedHashMap<>();
 
     @Option(names = "--gui", description = "Open JADE's RMA and the Sniffer watching the tracker's agents.")
     boolean gui;
 
     @Option(names = "--keep-open", description = "With --gui: keep the platform and its windows open after the run until Ctrl-C.")
     boolean keepOpen;
-
-    @Option(names = "--detections", paramLabel = "det.txt", description = "MOTChallenge detections replace background subtraction.")
-    Path detections;
-
-    @Option(names = "--seqinfo", paramLabel = "seqinfo.ini", description = "Frame rate, size and length (needed with --detections and no --source).")
-    Path seqinfo;
-
-    @Option(names = "--sequence-name", paramLabel = "NAME", description = "Name of the results file <NAME>.txt. Default: the source's base name.")
-    String sequenceName;
-
-    @Option(names = "--max-frames", paramLabel = "N", description = "Stop after N frames.")
-    int maxFrames;
 
     @Option(names = "--no-agents", description = "Run the same core in one thread, without agents (the paper's 'without MAS').")
     boolean noAgents;
@@ -81,20 +63,10 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
         Path outDir;
         Settings settings;
         try {
-            if (maxFrames < 0) throw new IllegalArgumentException("--max-frames must be >= 0");
-            settings = loadSettings();
-            String src = source;
-            if (src == null && detections == null) {
-                src = DEMO_VIDEO;
-                if (!Files.isRegularFile(Path.of(src))) {
-                    throw new IllegalArgumentException("demo video " + DEMO_VIDEO + " is missing: run bin/setup");
-                }
-            }
-            pipeline = new ConfiguredPipeline(new RunSpec(src, detections, seqinfo, sequenceName, maxFrames), settings);
+            settings = what.settings();
+            pipeline = what.pipeline(settings);
             platformCfg = PlatformConfig.from(settings);
-            if (!settings.unknownKeys().isEmpty()) {
-                throw new ConfigException(settings.unknownKeys().iterator().next(), "unknown key (check agents.properties for the keys there are)");
-            }
+            RunOptions.rejectUnknownKeys(settings);
             outDir = out != null ? out : Path.of("out", pipeline.sequenceName());
             Files.createDirectories(outDir);
         } catch (IllegalArgumentException | MotFormatException | UncheckedIOException | IOException e) {
@@ -109,7 +81,7 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
         Map<String, Map<String, Object>> roles = Map.of();
         String status = "finished", message = null;
         int code = 0;
-        try (VisitorStore store = VisitorStore.open(outDir, String.valueOf(source == null ? DEMO_VIDEO : source),
+        try (VisitorStore store = VisitorStore.open(outDir, String.valueOf(what.effectiveSource() == null ? what.detections : what.effectiveSource()),
                 pipeline.sequenceName(), pipeline.describe())) {
             RunContext ctx = new RunContext(pipeline, store, results, progress::update);
             try {
@@ -171,15 +143,6 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
         } finally {
             platform.close();
         }
-    }
-
-    private Settings loadSettings() {
-        Path file = config;
-        if (file == null && Files.isRegularFile(Path.of("agents.properties"))) file = Path.of("agents.properties");
-        if (file != null && !Files.isRegularFile(file)) throw new IllegalArgumentException("config file not found: " + file);
-        Settings s = file == null ? Settings.empty() : Settings.load(file);
-        for (Map.Entry<String, String> e : overrides.entrySet()) s = s.with(e.getKey(), e.getValue());
-        return s;
     }
 
     static void writeJson(Path file, Object value) {
