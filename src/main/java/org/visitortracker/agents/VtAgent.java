@@ -48,6 +48,8 @@ public abstract class VtAgent extends Agent {
     private final Map<String, Consumer<ACLMessage>> handlers = new HashMap<>();
     private final Map<String, List<AID>> subscribers = new LinkedHashMap<>();
     private final Set<String> endsPending = new LinkedHashSet<>();
+    /** Messages that arrived before this agent knew all its peers (an upstream can be faster to find us than we are to find our downstream). */
+    private final java.util.ArrayDeque<ACLMessage> deferred = new java.util.ArrayDeque<>();
     private ExecutorService worker;
     private boolean peersReady;
     private boolean ended;
@@ -175,6 +177,8 @@ public abstract class VtAgent extends Agent {
         if (!peersReady && peers.keySet().containsAll(wanted)) {
             peersReady = true;
             onPeersReady();
+            // what came before every peer was known, in arrival order
+            while (!deferred.isEmpty()) dispatch(deferred.removeFirst());
         }
     }
 
@@ -348,24 +352,32 @@ public abstract class VtAgent extends Agent {
                 block();
                 return;
             }
-            try {
-                switch (m.getPerformative()) {
-                    case ACLMessage.SUBSCRIBE -> onSubscribe(m);
-                    case ACLMessage.CANCEL -> onCancel(m);
-                    default -> {
-                        Consumer<ACLMessage> h = handlers.get(m.getOntology());
-                        if (h != null) {
-                            h.accept(m);
-                        } else if (m.getPerformative() == ACLMessage.REQUEST || m.getPerformative() == ACLMessage.QUERY_REF) {
-                            ACLMessage r = reply(m, ACLMessage.NOT_UNDERSTOOD);
-                            r.setContent("\"" + getLocalName() + " does not handle " + m.getOntology() + "\"");
-                            deliver(r);
-                        }
+            if (!peersReady) {
+                deferred.addLast(m);
+                return;
+            }
+            dispatch(m);
+        }
+    }
+
+    private void dispatch(ACLMessage m) {
+        try {
+            switch (m.getPerformative()) {
+                case ACLMessage.SUBSCRIBE -> onSubscribe(m);
+                case ACLMessage.CANCEL -> onCancel(m);
+                default -> {
+                    Consumer<ACLMessage> h = handlers.get(m.getOntology());
+                    if (h != null) {
+                        h.accept(m);
+                    } else if (m.getPerformative() == ACLMessage.REQUEST || m.getPerformative() == ACLMessage.QUERY_REF) {
+                        ACLMessage r = reply(m, ACLMessage.NOT_UNDERSTOOD);
+                        r.setContent("\"" + getLocalName() + " does not handle " + m.getOntology() + "\"");
+                        deliver(r);
                     }
                 }
-            } catch (RuntimeException e) {
-                fail(e);
             }
+        } catch (RuntimeException e) {
+            fail(e);
         }
     }
 
