@@ -32,11 +32,11 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 /**
  * The whole platform on the first 150 frames of the demo video (PETS09-S2L1): results file, H2 rows,
  * the count, the documented messages, and the same results as the one-thread runner. One platform for
- * the class (a JADE shutdown takes seconds), on a port of its own.
+ * the class (a JADE shutdown takes seconds), on a free port of its own.
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class AgentPipelineTest {
-    static final int PORT = 1311;
+    static final int PORT = org.visitortracker.testing.Ports.free();
     static final int FRAMES = 150;
     static final Path VIDEO = Path.of("data/vtest.avi");
 

@@ -29,7 +29,7 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
  */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
 class DistributedPlatformTest {
-    static final int MAIN_PORT = 1331, PERIPHERAL_PORT = 1332, FRAMES = 60;
+    static final int MAIN_PORT = org.visitortracker.testing.Ports.free(), PERIPHERAL_PORT = org.visitortracker.testing.Ports.free(), FRAMES = 60;
     static final Path VIDEO = Path.of("data/vtest.avi");
     static final List<String> HOME = List.of("control", "histogram", "count", "tracking", "prediction");
     static final List<String> AWAY = List.of("motion", "search", "position", "speed", "direction", "depth");

@@ -40,7 +40,7 @@ class GuiSnifferTest {
             List<String> cmd = new ArrayList<>(List.of(java, "-Djava.library.path=/usr/lib/jni",
                     "-cp", System.getProperty("java.class.path"), Main.class.getName(),
                     "run", "--gui", "--keep-open", "--max-frames", "20", "--out", out.toString(),
-                    "--set", "platform.port=1322"));
+                    "--set", "platform.port=" + org.visitortracker.testing.Ports.free()));
             ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(out.resolve("run.log").toFile());
             pb.environment().put("DISPLAY", ":" + DISPLAY);
             pb.environment().remove("JAVA_TOOL_OPTIONS");

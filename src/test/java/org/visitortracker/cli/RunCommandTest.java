@@ -41,7 +41,7 @@ class RunCommandTest {
         Path s = seq("TUD-Campus");
         assumeTrue(Files.isDirectory(s), "MOT15 not found");
         Result r = run("run", "--detections", s.resolve("det/det.txt").toString(), "--seqinfo", s.resolve("seqinfo.ini").toString(),
-                "--out", out.toString(), "--set", "platform.port=1341");
+                "--out", out.toString(), "--set", "platform.port=" + org.visitortracker.testing.Ports.free());
         assertEquals(0, r.code(), r.err());
         assertTrue(Files.size(out.resolve("TUD-Campus.txt")) > 0);
         assertTrue(Files.exists(out.resolve("store.mv.db")));
