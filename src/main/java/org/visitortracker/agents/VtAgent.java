@@ -48,6 +48,8 @@ public abstract class VtAgent extends Agent {
     private final Map<String, Consumer<ACLMessage>> handlers = new HashMap<>();
     private final Map<String, List<AID>> subscribers = new LinkedHashMap<>();
     private final Set<String> endsPending = new LinkedHashSet<>();
+    /** Messages that arrived before this agent knew all its peers (an upstream can be faster to find us than we are to find our downstream). */
+    private final java.util.ArrayDeque<ACLMessage> deferred = new java.util.ArrayDeque<>();
     private ExecutorService worker;
     private boolean peersReady;
     private boolean ended;
@@ -89,6 +91,16 @@ public abstract class VtAgent extends Agent {
 
     @Override
     protected final void setup() {
+        try {
+            start();
+        } catch (RuntimeException | LinkageError e) {
+            // JADE would only log it and the run would wait for this role for ever: fail the run instead.
+            if (ctx != null) ctx.fail(getLocalName(), e);
+            doDelete();
+        }
+    }
+
+    private void start() {
         Object[] args = getArguments();
         if (args == null || args.length == 0 || !(args[0] instanceof RunContext rc)) {
             throw new IllegalStateException(getLocalName() + " needs a RunContext as first argument");
@@ -165,6 +177,8 @@ public abstract class VtAgent extends Agent {
         if (!peersReady && peers.keySet().containsAll(wanted)) {
             peersReady = true;
             onPeersReady();
+            // what came before every peer was known, in arrival order
+            while (!deferred.isEmpty()) dispatch(deferred.removeFirst());
         }
     }
 
@@ -176,6 +190,14 @@ public abstract class VtAgent extends Agent {
 
     protected boolean peersReady() {
         return peersReady;
+    }
+
+    /** Every message of ours is counted by ontology in the run context (the message-flow test and the summary read it). */
+    protected void deliver(ACLMessage msg) {
+        if (ctx != null && msg.getOntology() != null && msg.getOntology().startsWith(Protocol.PREFIX)) {
+            ctx.countSent(msg.getOntology());
+        }
+        super.send(msg);
     }
 
     /** A new message with a fresh conversation id and reply-with, as every message of ours carries. */
@@ -249,7 +271,7 @@ public abstract class VtAgent extends Agent {
         if (subs == null || subs.isEmpty()) return;
         ACLMessage m = message(ACLMessage.INFORM, ontology, subs.toArray(new AID[0]));
         AclCodec.writeJson(m, content);
-        send(m);
+        deliver(m);
     }
 
     private void onSubscribe(ACLMessage m) {
@@ -260,7 +282,7 @@ public abstract class VtAgent extends Agent {
         } else {
             subscribers.computeIfAbsent(m.getOntology(), k -> new ArrayList<>()).add(m.getSender());
         }
-        send(r);
+        deliver(r);
     }
 
     private void onCancel(ACLMessage m) {
@@ -287,12 +309,13 @@ public abstract class VtAgent extends Agent {
 
     private void endDownstream() {
         if (!downstreamTypes().isEmpty()) {
-            send(messageTo(ACLMessage.INFORM, Protocol.END, downstreamTypes()));
+            deliver(messageTo(ACLMessage.INFORM, Protocol.END, downstreamTypes()));
         }
         ACLMessage done = message(ACLMessage.INFORM, Protocol.DONE);
         done.addReceiver(serviceType().equals(Protocol.SVC_CONTROL) ? getAID() : peer(Protocol.SVC_CONTROL));
         AclCodec.writeJson(done, new DoneReport(serviceType(), statistics()));
-        send(done);
+        deliver(done);
+        ctx.agentEnded(getLocalName());
     }
 
     public record DoneReport(String role, Map<String, Object> statistics) {}
@@ -329,24 +352,32 @@ public abstract class VtAgent extends Agent {
                 block();
                 return;
             }
-            try {
-                switch (m.getPerformative()) {
-                    case ACLMessage.SUBSCRIBE -> onSubscribe(m);
-                    case ACLMessage.CANCEL -> onCancel(m);
-                    default -> {
-                        Consumer<ACLMessage> h = handlers.get(m.getOntology());
-                        if (h != null) {
-                            h.accept(m);
-                        } else if (m.getPerformative() == ACLMessage.REQUEST || m.getPerformative() == ACLMessage.QUERY_REF) {
-                            ACLMessage r = reply(m, ACLMessage.NOT_UNDERSTOOD);
-                            r.setContent("\"" + getLocalName() + " does not handle " + m.getOntology() + "\"");
-                            send(r);
-                        }
+            if (!peersReady) {
+                deferred.addLast(m);
+                return;
+            }
+            dispatch(m);
+        }
+    }
+
+    private void dispatch(ACLMessage m) {
+        try {
+            switch (m.getPerformative()) {
+                case ACLMessage.SUBSCRIBE -> onSubscribe(m);
+                case ACLMessage.CANCEL -> onCancel(m);
+                default -> {
+                    Consumer<ACLMessage> h = handlers.get(m.getOntology());
+                    if (h != null) {
+                        h.accept(m);
+                    } else if (m.getPerformative() == ACLMessage.REQUEST || m.getPerformative() == ACLMessage.QUERY_REF) {
+                        ACLMessage r = reply(m, ACLMessage.NOT_UNDERSTOOD);
+                        r.setContent("\"" + getLocalName() + " does not handle " + m.getOntology() + "\"");
+                        deliver(r);
                     }
                 }
-            } catch (RuntimeException e) {
-                fail(e);
             }
+        } catch (RuntimeException e) {
+            fail(e);
         }
     }
 

@@ -53,9 +53,11 @@ import java.util.TreeSet;
  * site's convention); py-motmetrics prints the mean distance 1 − IoU ({@link MotMetrics#motpDistance()}).
  * The same id twice in one frame is refused ({@link DuplicateIdException}), as TrackEval refuses it;
  * py-motmetrics would count both boxes. Result frames beyond the sequence length are scored as false positives
- * (py-motmetrics' behaviour); TrackEval refuses such files. py-motmetrics uses the {@code lap} solver when
- * installed and SciPy otherwise: both are exact, so they differ from ours only when two assignments have exactly
- * the same cost.
+ * (py-motmetrics' behaviour); TrackEval refuses such files. Exact ties in the per-frame assignment (identical
+ * boxes under different ids) are broken as SciPy breaks them: py-motmetrics does so with SciPy, its required
+ * solver, but prefers the optional {@code lap} package when installed, which can break a tie the other way
+ * (one switch more or less; see the TieBreak parity fixture). On real tracker output the solvers agree.
+ * py-motmetrics' overall MOTP is NaN when one sequence has no match; ours is the mean over the matches.
  */
 public final class MotEvaluator {
     /** CLEAR MOT / identity match threshold on IoU (py-motmetrics distth 0.5 on 1 − IoU). */
@@ -170,7 +172,6 @@ public final class MotEvaluator {
             }
             boolean[] oMasked = new boolean[no];
             boolean[] hMasked = new boolean[nh];
-            boolean[] matched = new boolean[no];
             if (no > 0 && nh > 0) {
                 // 1. carry forward last frame's correspondences still within the threshold
                 for (int i = 0; i < no; i++) {
@@ -182,7 +183,6 @@ public final class MotEvaluator {
                     }
                     if (j < 0 || Double.isNaN(d[i][j])) continue;
                     oMasked[i] = hMasked[j] = true;
-                    matched[i] = true;
                     tp++;
                     sumDistance += d[i][j];
                 }
@@ -200,13 +200,12 @@ public final class MotEvaluator {
                     tp++;
                     sumDistance += d[i][j];
                     oMasked[i] = hMasked[j] = true;
-                    matched[i] = true;
                     lastMatch.put(gi[i], hi[j]);
                 }
             }
             for (int i = 0; i < no; i++) {
                 if (!oMasked[i]) fn++;
-                trackedHistory.get(gi[i]).add(matched[i]);
+                trackedHistory.get(gi[i]).add(oMasked[i]);
             }
             for (int j = 0; j < nh; j++) if (!hMasked[j]) fp++;
         }

@@ -20,6 +20,19 @@ public final class RunContext {
     private final Consumer<Progress> progress;
     private final CompletableFuture<Map<String, Map<String, Object>>> done = new CompletableFuture<>();
 
+    private final java.util.concurrent.ConcurrentHashMap<String, java.util.concurrent.atomic.LongAdder> sent = new java.util.concurrent.ConcurrentHashMap<>();
+
+    public void countSent(String ontology) {
+        sent.computeIfAbsent(ontology, k -> new java.util.concurrent.atomic.LongAdder()).increment();
+    }
+
+    /** Messages sent so far, by ontology. */
+    public Map<String, Long> messagesSent() {
+        Map<String, Long> m = new TreeMap<>();
+        sent.forEach((k, v) -> m.put(k, v.sum()));
+        return m;
+    }
+
     public record Progress(int frame, int present, int visitorsTotal) {}
 
     public RunContext(PipelineFactory factory, VisitorStore store, Path resultsFile, Consumer<Progress> progress) {
@@ -40,6 +53,21 @@ public final class RunContext {
 
     /** Statistics of every role, keyed by DF service type, once the control agent saw every role end. */
     public CompletableFuture<Map<String, Map<String, Object>>> done() { return done; }
+
+    private final java.util.Set<String> awaitedLocal = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    /**
+     * For a container that joins a platform (no control agent here): complete once these locally hosted
+     * agents (by local name) have all ended.
+     */
+    public void completeWhenEnded(java.util.Collection<String> localAgents) {
+        awaitedLocal.addAll(localAgents);
+    }
+
+    /** An agent of this JVM has ended its part of the dataflow. */
+    public void agentEnded(String localName) {
+        if (awaitedLocal.remove(localName) && awaitedLocal.isEmpty()) done.complete(Map.of());
+    }
 
     public void complete(Map<String, Map<String, Object>> statistics) {
         done.complete(new TreeMap<>(statistics));
