@@ -153,7 +153,7 @@ public final class MotBenchmark {
     /** Runs the whole benchmark; 0 when every run succeeded, 1 when one failed (the report says which). */
     public static int run(Options o) {
         Settings base = o.config() == null ? Settings.empty() : Settings.load(o.config());
-        // SingleThreadRunner allocates a Mat even on det.txt alone, where nothing else loads OpenCV.
+        // Up front, so a missing native library stops the benchmark before the first run, not in the middle.
         OpenCv.load();
         return new MotBenchmark(o, base).runAll();
     }
