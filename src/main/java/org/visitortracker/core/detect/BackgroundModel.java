@@ -52,7 +52,7 @@ public final class BackgroundModel implements AutoCloseable {
             Imgproc.resize(frameBgr, small, new Size(), cfg.scale(), cfg.scale(), Imgproc.INTER_AREA);
             in = small;
         }
-        mog2.apply(in, raw, cfg.learningRate());
+        mog2.apply(in, raw, learningRate());
         // 255 = foreground, 127 = shadow: keep only the foreground
         Imgproc.threshold(raw, bin, 200, 255, Imgproc.THRESH_BINARY);
         if (openK != null) Imgproc.morphologyEx(bin, bin, Imgproc.MORPH_OPEN, openK);
@@ -65,6 +65,19 @@ public final class BackgroundModel implements AutoCloseable {
         }
         bin.copyTo(out);
         return out;
+    }
+
+    /**
+     * MOG2's automatic rate is 1/min(2n, history): after 50 frames it still forgets at 1/100 a frame and a visitor
+     * who stops for a few seconds melts into the background. The rate falls as 1/n only over the bootstrap
+     * frames (enough to learn a background behind the people of the first frame) and is 1/history after.
+     */
+    double learningRate() {
+        if (cfg.learningRate() >= 0) return cfg.learningRate();
+        if (cfg.bootstrapFrames() == 0) return -1; // MOG2's own: 1/min(2n, history)
+        long n = frames + 1;
+        if (n <= cfg.bootstrapFrames()) return 1.0 / n;
+        return 1.0 / cfg.history();
     }
 
     /** Fraction of the last frame's pixels that are foreground (after shadow removal and morphology). */

@@ -12,7 +12,9 @@ import org.visitortracker.config.Settings;
  * @param history           MOG2 frames of history (Zivkovic's T as a frame count)
  * @param varThreshold      MOG2 squared Mahalanobis distance for "matches the background"
  * @param detectShadows     MOG2 shadow detection (Prati et al.): shadows are marked and then dropped
- * @param learningRate      MOG2 learning rate, -1 = 1/min(frames seen, history)
+ * @param learningRate      MOG2 learning rate, -1 = automatic (see bootstrapFrames)
+ * @param bootstrapFrames   frames over which the automatic learning rate falls as 1/n before it is 1/history
+ *                          (0 = MOG2's own rule, 1/min(2n, history))
  * @param openKernel        morphological opening diameter (removes speckle); 0 = off
  * @param closeKernel       morphological closing diameter (joins a body broken by similar colours); 0 = off
  * @param minArea           smallest contour area kept by the contour detector
@@ -29,6 +31,8 @@ import org.visitortracker.config.Settings;
  * @param nmsIou            fusion: boxes overlapping more than this are one person
  * @param coverage          fusion: a blob box covered this much by HOG boxes is already explained by them
  * @param minFill           ground-plane: boxes with less foreground than this fraction are dropped
+ * @param headProminence    ground-plane: how far (in person heights) a head must rise above the silhouette
+ *                          between it and the next head to count as a separate person
  */
 public record DetectorConfig(
         Method method,
@@ -37,6 +41,7 @@ public record DetectorConfig(
         double varThreshold,
         boolean detectShadows,
         double learningRate,
+        int bootstrapFrames,
         int openKernel,
         int closeKernel,
         double minArea,
@@ -52,7 +57,8 @@ public record DetectorConfig(
         double hogMinConfirm,
         double nmsIou,
         double coverage,
-        double minFill) {
+        double minFill,
+        double headProminence) {
 
     public enum Method { CONTOUR, GROUND_PLANE, FUSION }
 
@@ -66,6 +72,7 @@ public record DetectorConfig(
         if (!(learningRate == -1 || (learningRate >= 0 && learningRate <= 1))) {
             throw new ConfigException(PREFIX + "mog2.learningRate", learningRate + " is out of range; allowed -1 (automatic) or 0 to 1");
         }
+        if (bootstrapFrames < 0 || bootstrapFrames > 100_000) throw new ConfigException(PREFIX + "mog2.bootstrapFrames", bootstrapFrames + " is out of range; allowed 0 to 100000");
         if (openKernel < 0 || openKernel > 31) throw new ConfigException(PREFIX + "morph.open", openKernel + " is out of range; allowed 0 to 31");
         if (closeKernel < 0 || closeKernel > 31) throw new ConfigException(PREFIX + "morph.close", closeKernel + " is out of range; allowed 0 to 31");
         check("contour.minArea", minArea, 0, 1e7);
@@ -82,6 +89,7 @@ public record DetectorConfig(
         check("fusion.nmsIou", nmsIou, 0.05, 1);
         check("fusion.coverage", coverage, 0, 1);
         check("blob.minFill", minFill, 0, 1);
+        check("size.headProminence", headProminence, 0, 1);
     }
 
     private static void check(String key, double v, double min, double max) {
@@ -100,6 +108,7 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "mog2.varThreshold", 16, 1, 1000),
                 s.getBoolean(PREFIX + "mog2.detectShadows", true),
                 s.getDouble(PREFIX + "mog2.learningRate", -1, -1, 1),
+                s.getInt(PREFIX + "mog2.bootstrapFrames", 0, 0, 100_000),
                 s.getInt(PREFIX + "morph.open", 3, 0, 31),
                 s.getInt(PREFIX + "morph.close", 7, 0, 31),
                 s.getDouble(PREFIX + "contour.minArea", 200, 0, 1e7),
@@ -115,12 +124,13 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "fusion.minHogScore", 1.0, -5, 10),
                 s.getDouble(PREFIX + "fusion.nmsIou", 0.4, 0.05, 1),
                 s.getDouble(PREFIX + "fusion.coverage", 0.5, 0, 1),
-                s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1));
+                s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1),
+                s.getDouble(PREFIX + "size.headProminence", 1.0, 0, 1));
     }
 
     public DetectorConfig withMethod(Method m) {
-        return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, openKernel, closeKernel,
+        return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, bootstrapFrames, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogMargin, hogMinConfirm, nmsIou, coverage, minFill);
+                hogHitThreshold, hogPersonHeight, hogMargin, hogMinConfirm, nmsIou, coverage, minFill, headProminence);
     }
 }

@@ -51,9 +51,13 @@ public final class Detectors {
         }
 
         @Override public List<Detection> detect(int frame, Mat frameBgr) {
+            return detect(frame, frameBgr, List.of());
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr, List<BoundingBox> hints) {
             mask = bg.apply(frameBgr);
-            // the cheap test first: no motion, nothing to look for
-            return bg.hasMotion() ? objects.detect(frame, frameBgr, mask) : List.of();
+            // the cheap test first: no motion and nobody seen last frame, nothing to look for
+            return bg.hasMotion() || !hints.isEmpty() ? objects.detect(frame, frameBgr, mask, hints) : List.of();
         }
         @Override public Mat lastMask() { return mask; }
         @Override public double motionFraction() { return bg.motionFraction(); }
@@ -78,6 +82,10 @@ public final class Detectors {
         }
 
         @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask) {
+            return detect(frame, frameBgr, mask, List.of());
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask, List<BoundingBox> hints) {
             List<Detection> fromBlobs = new ArrayList<>();
             for (Detection d : blobs.detect(frame, mask)) if (d.confidence() >= cfg.minFill()) fromBlobs.add(d);
             List<Detection> found;
@@ -87,6 +95,11 @@ public final class Detectors {
             } else {
                 List<BoundingBox> regions = new ArrayList<>();
                 for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
+                for (BoundingBox h : hints) {
+                    boolean seen = false;
+                    for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) if (b.box().intersection(h) > 0.5 * h.area()) { seen = true; break; }
+                    if (!seen) regions.add(h);
+                }
                 List<Detection> fromHog = new ArrayList<>();
                 // a weak HOG window must stand on moving pixels; a strong one stands alone (a visitor who stopped)
                 for (Detection d : hog.detect(frame, frameBgr, regions)) {

@@ -105,44 +105,106 @@ public final class GroundPlaneBlobDetector {
         return blobs;
     }
 
-    /** Cuts a blob k expected widths wide into k parts at the deepest gaps of its column projection. */
+    /**
+     * Cuts a blob into people. Heads first, as in W4 (I. Haritaoglu, D. Harwood, L. Davis, "W4: real-time
+     * surveillance of people and their activities", PAMI 2000): peaks of the silhouette's upper contour at
+     * least half a person apart, each standing out by {@code headProminence} of a person's height, are
+     * separate heads, and the blob is cut at the lowest point of the upper contour between two heads. A blob
+     * too wide for its heads (people of equal height side by side, heads merged) is cut into k equal parts,
+     * each cut moved to the deepest gap of the column projection near it.
+     */
     List<Blob> splitColumns(Blob b, double expectedWidth) {
         int w = b.x1 - b.x0;
-        double ratio = w / expectedWidth;
-        if (ratio <= cfg.splitWidthRatio()) return List.of(tighten(b));
-        int k = Math.max(2, (int) Math.round(ratio));
+        if (w < 2) return List.of(tighten(b));
         int[] proj = new int[w];
+        int[] up = new int[w];
+        for (int x = 0; x < w; x++) up[x] = 0;
         for (int y = b.y0; y < b.y1; y++) {
             int row = y * cols;
-            for (int x = b.x0; x < b.x1; x++) if (pixels[row + x] != 0) proj[x - b.x0]++;
+            for (int x = b.x0; x < b.x1; x++) {
+                if (pixels[row + x] != 0) {
+                    int i = x - b.x0;
+                    if (proj[i] == 0) up[i] = b.y1 - y; // height above the blob's bottom of the first pixel from the top
+                    proj[i]++;
+                }
+            }
         }
-        // box filter a quarter of a person wide, so that arms and legs do not make false gaps
         int r = Math.max(1, (int) (expectedWidth / 8));
-        double[] sm = new double[w];
-        for (int i = 0; i < w; i++) {
-            double acc = 0;
-            int c = 0;
-            for (int j = Math.max(0, i - r); j <= Math.min(w - 1, i + r); j++) { acc += proj[j]; c++; }
-            sm[i] = acc / c;
-        }
+        double[] sm = smooth(proj, r), hp = smooth(up, r);
+        double fx = (b.x0 + b.x1) / 2.0;
+        double he = size.expectedHeight(fx, b.y1);
+        List<Integer> heads = heads(hp, expectedWidth, cfg.headProminence() * he);
         List<Integer> cuts = new ArrayList<>();
         cuts.add(0);
-        double step = w / (double) k;
-        for (int c = 1; c < k; c++) {
-            int nominal = (int) Math.round(c * step);
-            int lo = Math.max(cuts.get(cuts.size() - 1) + 1, (int) Math.round(nominal - 0.35 * step));
-            int hi = Math.min(w - 1, (int) Math.round(nominal + 0.35 * step));
-            int best = Math.min(Math.max(nominal, lo), w - 1);
-            for (int i = lo; i <= hi; i++) if (sm[i] < sm[best]) best = i;
-            cuts.add(best);
+        double ratio = w / expectedWidth;
+        int k = ratio > cfg.splitWidthRatio() ? Math.max(2, (int) Math.round(ratio)) : 1;
+        if (heads.size() >= 2 && heads.size() >= k) {
+            for (int i = 0; i + 1 < heads.size(); i++) {
+                int best = heads.get(i) + 1;
+                for (int x = heads.get(i) + 1; x < heads.get(i + 1); x++) if (hp[x] < hp[best]) best = x;
+                cuts.add(best);
+            }
+        } else if (k >= 2) {
+            double step = w / (double) k;
+            for (int c = 1; c < k; c++) {
+                int nominal = (int) Math.round(c * step);
+                int lo = Math.max(cuts.get(cuts.size() - 1) + 1, (int) Math.round(nominal - 0.35 * step));
+                int hi = Math.min(w - 1, (int) Math.round(nominal + 0.35 * step));
+                int best = Math.min(Math.max(nominal, lo), w - 1);
+                for (int i = lo; i <= hi; i++) if (sm[i] < sm[best]) best = i;
+                cuts.add(best);
+            }
+        } else {
+            return List.of(tighten(b));
         }
         cuts.add(w);
         List<Blob> parts = new ArrayList<>();
         for (int c = 0; c + 1 < cuts.size(); c++) {
+            if (cuts.get(c + 1) <= cuts.get(c)) continue;
             Blob p = tighten(new Blob(b.x0 + cuts.get(c), b.y0, b.x0 + cuts.get(c + 1), b.y1));
             if (p != null) parts.add(p);
         }
         return parts;
+    }
+
+    private static double[] smooth(int[] v, int r) {
+        int n = v.length;
+        double[] out = new double[n];
+        for (int i = 0; i < n; i++) {
+            double acc = 0;
+            int c = 0;
+            for (int j = Math.max(0, i - r); j <= Math.min(n - 1, i + r); j++) { acc += v[j]; c++; }
+            out[i] = acc / c;
+        }
+        return out;
+    }
+
+    /** Columns of head peaks: local maxima at least half a person apart, each prominent by minProminence. */
+    static List<Integer> heads(double[] hp, double expectedWidth, double minProminence) {
+        int n = hp.length;
+        int half = Math.max(1, (int) (expectedWidth / 2));
+        List<Integer> peaks = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            boolean max = true;
+            for (int j = Math.max(0, i - half); j <= Math.min(n - 1, i + half) && max; j++) {
+                if (hp[j] > hp[i] || (hp[j] == hp[i] && j < i)) max = false;
+            }
+            if (max) peaks.add(i);
+        }
+        // keep a peak only if the contour dips by minProminence between it and each kept neighbour
+        List<Integer> kept = new ArrayList<>();
+        for (int p : peaks) {
+            if (kept.isEmpty()) { kept.add(p); continue; }
+            int q = kept.get(kept.size() - 1);
+            double dip = Double.MAX_VALUE;
+            for (int x = q; x <= p; x++) dip = Math.min(dip, hp[x]);
+            if (Math.min(hp[p], hp[q]) - dip >= minProminence) {
+                kept.add(p);
+            } else if (hp[p] > hp[q]) {
+                kept.set(kept.size() - 1, p);
+            }
+        }
+        return kept;
     }
 
     /** Shrinks a region to the rows and columns that hold foreground; null if none. */
@@ -169,18 +231,33 @@ public final class GroundPlaneBlobDetector {
         double he = size.expectedHeight(fx, p.y1);
         if (!(he > 1)) return List.of();
         List<BoundingBox> out = new ArrayList<>();
-        out.add(snapped(fx, p.y1, p.x1 - p.x0, p.y1 - p.y0));
+        double footY = p.y1;
+        if (p.y1 >= rows - 1) {
+            // feet below the image: the head is the reliable end, the foot is where a person of expected height ends
+            footY = footFromTop(fx, p.y0, p.y1);
+        }
+        double we = size.expectedWidth(fx, footY);
+        // cut by the left or right border: the inner edge is the reliable one
+        if (p.x0 <= 0 && p.x1 - p.x0 < we) fx = p.x1 - we / 2;
+        else if (p.x1 >= cols - 1 && p.x1 - p.x0 < we) fx = p.x0 + we / 2;
+        out.add(snapped(fx, footY, p.x1 - p.x0, footY - p.y0));
         if (p.y1 - p.y0 > cfg.stackHeightRatio() * he) {
-            // the far person's head is the region's top: find the foot row y with y - height(y) = top
-            double y = p.y0 + he;
-            for (int it = 0; it < 8; it++) {
-                double h = size.expectedHeight(fx, y);
-                if (!(h > 1)) return out;
-                y = p.y0 + h;
-            }
+            // the far person's head is the region's top
+            double y = footFromTop(fx, p.y0, p.y1);
             if (y < p.y1 - 0.5 * he) out.add(snapped(fx, y, p.x1 - p.x0, y - p.y0));
         }
         return out;
+    }
+
+    /** The foot row y of a person whose head is at row top: y - expectedHeight(y) = top (fixed point). */
+    private double footFromTop(double fx, double top, double fallback) {
+        double y = fallback;
+        for (int it = 0; it < 10; it++) {
+            double h = size.expectedHeight(fx, y);
+            if (!(h > 1)) return fallback;
+            y = top + h;
+        }
+        return y;
     }
 
     private BoundingBox snapped(double fx, double fy, double measuredW, double measuredH) {

@@ -1,6 +1,7 @@
 package org.visitortracker.core.detect;
 
 import org.opencv.core.Mat;
+import org.visitortracker.core.model.BoundingBox;
 import org.visitortracker.core.model.Detection;
 
 import java.util.List;
@@ -17,6 +18,15 @@ public interface ObjectDetector extends AutoCloseable {
      * @param mask     its binary foreground mask (0/255, CV_8UC1, same size)
      */
     List<Detection> detect(int frame, Mat frameBgr, Mat mask);
+
+    /**
+     * As {@link #detect(int, Mat, Mat)}, also looking where people were last seen ({@code hints}, e.g. the
+     * tracker's boxes of the previous frame): a visitor who stands still fades from the foreground mask within
+     * seconds, but is still there. Detectors that only read the mask ignore the hints.
+     */
+    default List<Detection> detect(int frame, Mat frameBgr, Mat mask, List<BoundingBox> hints) {
+        return detect(frame, frameBgr, mask);
+    }
 
     @Override
     default void close() {}

@@ -55,6 +55,8 @@ public final class DetectionBenchmark {
         long detectNs = 0, trackNs = 0, t0 = System.nanoTime();
         int n = 0;
         boolean track = s.getBoolean("bench.track", true);
+        boolean useHints = s.getBoolean("bench.hints", true);
+        List<BoundingBox> hints = List.of();
         org.visitortracker.core.histogram.HistogramConfig hcfg = org.visitortracker.core.histogram.HistogramConfig.from(s);
         org.visitortracker.core.track.TrackerConfig tcfg = org.visitortracker.core.track.TrackerConfig.from(s);
         org.visitortracker.core.track.MultiObjectTracker tracker = track
@@ -66,12 +68,17 @@ public final class DetectionBenchmark {
             while (n < maxFrames && cap.read(frame) && !frame.empty()) {
                 n++;
                 long a = System.nanoTime();
-                List<Detection> found = det.detect(n, frame);
+                List<Detection> found = det.detect(n, frame, hints);
                 long b = System.nanoTime();
                 detectNs += b - a;
                 if (tracker != null) {
                     var apps = hist.extractAll(frame, found, det.lastMask());
-                    tracks.addAll(tracker.update(n, found, apps).tracked());
+                    var tracked = tracker.update(n, found, apps).tracked();
+                    tracks.addAll(tracked);
+                    if (useHints) {
+                        hints = new ArrayList<>();
+                        for (var t : tracked) hints.add(t.box());
+                    }
                     trackNs += System.nanoTime() - b;
                 }
                 all.addAll(found);
