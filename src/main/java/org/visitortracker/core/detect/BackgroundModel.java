@@ -20,6 +20,10 @@ import org.visitortracker.cv.OpenCv;
  * Not thread safe: one instance per camera.
  */
 public final class BackgroundModel implements AutoCloseable {
+    static {
+        OpenCv.load(); // before any Mat field is created
+    }
+
     private final DetectorConfig cfg;
     private final BackgroundSubtractorMOG2 mog2;
     private final Mat small = new Mat(), raw = new Mat(), bin = new Mat(), out = new Mat();

@@ -1,5 +1,6 @@
 package org.visitortracker.core.detect;
 
+import org.visitortracker.cv.OpenCv;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;
@@ -26,6 +27,10 @@ import java.util.List;
  * The confidence of a box is the fraction of its pixels that are foreground.
  */
 public final class GroundPlaneBlobDetector {
+    static {
+        OpenCv.load(); // before any Mat field is created
+    }
+
     private final DetectorConfig cfg;
     private final PersonSizeModel size;
     private final Mat labels = new Mat(), stats = new Mat(), centroids = new Mat();

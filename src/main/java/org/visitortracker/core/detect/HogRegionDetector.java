@@ -27,6 +27,10 @@ import java.util.List;
  * the feet at training scale) and the expected size there.
  */
 public final class HogRegionDetector implements AutoCloseable {
+    static {
+        OpenCv.load(); // before any Mat field is created
+    }
+
     private static final double WIN_H = 128, FOOT_IN_WINDOW = 112;
     private final DetectorConfig cfg;
     private final PersonSizeModel size;

@@ -35,7 +35,8 @@ public final class Homography {
         if (n != ground.size()) throw new IllegalArgumentException("point lists differ in size: " + n + " vs " + ground.size());
         if (n < 4) throw new IllegalArgumentException("a homography needs at least 4 point pairs, got " + n);
         SimpleMatrix ti = normaliser(image), tg = normaliser(ground);
-        SimpleMatrix a = new SimpleMatrix(2 * n, 9);
+        // at least 9 rows (a zero row for exactly 4 points) so that the SVD's V holds the null vector
+        SimpleMatrix a = new SimpleMatrix(Math.max(9, 2 * n), 9);
         for (int i = 0; i < n; i++) {
             double[] p = apply(ti, image.get(i).x(), image.get(i).y());
             double[] q = apply(tg, ground.get(i).x(), ground.get(i).y());
@@ -53,9 +54,12 @@ public final class Homography {
         SimpleMatrix hn = new SimpleMatrix(3, 3);
         for (int i = 0; i < 9; i++) hn.set(i / 3, i % 3, v.get(i, min));
         if (w.length > 1) {
-            double second = Double.MAX_VALUE;
-            for (int i = 0; i < w.length; i++) if (i != min) second = Math.min(second, w[i]);
-            if (second < 1e-12) throw new IllegalArgumentException("degenerate point configuration (collinear points?)");
+            double second = Double.MAX_VALUE, max = 0;
+            for (int i = 0; i < w.length; i++) {
+                if (i != min) second = Math.min(second, w[i]);
+                max = Math.max(max, w[i]);
+            }
+            if (second < 1e-9 * max) throw new IllegalArgumentException("degenerate point configuration (collinear points?)");
         }
         SimpleMatrix full = tg.invert().mult(hn).mult(ti);
         double[] vals = new double[9];

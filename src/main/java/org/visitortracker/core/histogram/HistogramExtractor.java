@@ -23,6 +23,10 @@ import java.util.List;
  * blendable. Bins are hue-major, then saturation, matching {@link ColorHistogram}.
  */
 public final class HistogramExtractor implements AutoCloseable {
+    static {
+        OpenCv.load(); // before any Mat field is created
+    }
+
     private final HistogramConfig cfg;
     private final Mat hsv = new Mat(), hist = new Mat();
     private final MatOfInt channels = new MatOfInt(0, 1);

@@ -55,12 +55,14 @@ public final class DetectionBenchmark {
         long detectNs = 0, trackNs = 0, t0 = System.nanoTime();
         int n = 0;
         boolean track = s.getBoolean("bench.track", true);
+        // vtest.avi's container says 10 fps, PETS09-S2L1 is 7 fps: the tracker's seconds need the true rate
+        double fps = s.getDouble("bench.fps", 7, 0.1, 1000);
         boolean useHints = s.getBoolean("bench.hints", true);
         List<BoundingBox> hints = List.of();
         org.visitortracker.core.histogram.HistogramConfig hcfg = org.visitortracker.core.histogram.HistogramConfig.from(s);
         org.visitortracker.core.track.TrackerConfig tcfg = org.visitortracker.core.track.TrackerConfig.from(s);
         org.visitortracker.core.track.MultiObjectTracker tracker = track
-                ? org.visitortracker.core.track.Trackers.create(tcfg, cap.get(Videoio.CAP_PROP_FPS)) : null;
+                ? org.visitortracker.core.track.Trackers.create(tcfg, fps) : null;
         List<org.visitortracker.core.model.TrackedObject> tracks = new ArrayList<>();
         if (!s.unknownKeys().isEmpty()) throw new IllegalArgumentException("unknown keys " + s.unknownKeys());
         try (PersonDetector det = Detectors.create(cfg, cal);
