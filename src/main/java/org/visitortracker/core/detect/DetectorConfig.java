@@ -26,6 +26,8 @@ import org.visitortracker.config.Settings;
  * @param snap              ground-plane: 0 = box as segmented, 1 = box of expected size at the foot point
  * @param hogHitThreshold   HOG: SVM margin a window needs (Dalal &amp; Triggs use 0)
  * @param hogPersonHeight   HOG: pixel height of a person inside the 64x128 window; crops are scaled to it
+ * @param hogFootRow        HOG: row of the 128 px window on which the feet stand
+ * @param hogStride         HOG: window step in pixels of the rescaled crop (8 = one cell; 4 localises better)
  * @param hogMargin         HOG: crop margin around a moving region, in expected person widths
  * @param hogMinConfirm     fusion: HOG score above which a HOG box stands without a matching blob
  * @param nmsIou            fusion: boxes overlapping more than this are one person
@@ -53,6 +55,8 @@ public record DetectorConfig(
         double snap,
         double hogHitThreshold,
         double hogPersonHeight,
+        double hogFootRow,
+        int hogStride,
         double hogMargin,
         double hogMinConfirm,
         double nmsIou,
@@ -84,6 +88,8 @@ public record DetectorConfig(
         check("size.snap", snap, 0, 1);
         check("hog.hitThreshold", hogHitThreshold, -5, 5);
         check("hog.personHeight", hogPersonHeight, 48, 128);
+        check("hog.footRow", hogFootRow, 64, 128);
+        if (hogStride != 4 && hogStride != 8 && hogStride != 16) throw new ConfigException(PREFIX + "hog.stride", hogStride + " is not allowed; allowed 4, 8 or 16 (multiples of the 8 px block stride or half of it)");
         check("hog.margin", hogMargin, 0, 5);
         check("fusion.minHogScore", hogMinConfirm, -5, 10);
         check("fusion.nmsIou", nmsIou, 0.05, 1);
@@ -120,6 +126,8 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "size.snap", 1.0, 0, 1),
                 s.getDouble(PREFIX + "hog.hitThreshold", 0.0, -5, 5),
                 s.getDouble(PREFIX + "hog.personHeight", 96, 48, 128),
+                s.getDouble(PREFIX + "hog.footRow", 107, 64, 128),
+                s.getInt(PREFIX + "hog.stride", 8, 4, 16),
                 s.getDouble(PREFIX + "hog.margin", 0.5, 0, 5),
                 s.getDouble(PREFIX + "fusion.minHogScore", 1.0, -5, 10),
                 s.getDouble(PREFIX + "fusion.nmsIou", 0.4, 0.05, 1),
@@ -131,6 +139,6 @@ public record DetectorConfig(
     public DetectorConfig withMethod(Method m) {
         return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, bootstrapFrames, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogMargin, hogMinConfirm, nmsIou, coverage, minFill, headProminence);
+                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, minFill, headProminence);
     }
 }

@@ -23,15 +23,16 @@ import java.util.List;
  * Each moving region is cropped with a margin and rescaled so that a person standing at its foot point is
  * {@code hogPersonHeight} pixels tall, the size the SVM was trained at (96 px inside the 128 px window), so a
  * few pyramid levels suffice instead of the whole frame at every scale: that is where the speed comes from.
- * A window's box is turned into a person box through its foot point (the window has 16 px of margin below
- * the feet at training scale) and the expected size there.
+ * A window's box is turned into a person box through its foot point ({@code hogFootRow}: the training
+ * windows have about 16 px of margin below the feet, row 112 of 128; where annotators put the foot line
+ * differs a little) and the expected size there.
  */
 public final class HogRegionDetector implements AutoCloseable {
     static {
         OpenCv.load(); // before any Mat field is created
     }
 
-    private static final double WIN_H = 128, FOOT_IN_WINDOW = 112;
+    private static final double WIN_H = 128;
     private final DetectorConfig cfg;
     private final PersonSizeModel size;
     private final HOGDescriptor hog;
@@ -67,14 +68,14 @@ public final class HogRegionDetector implements AutoCloseable {
             Core.copyMakeBorder(scaled, padded, padY, padY, padX, padX, Core.BORDER_REPLICATE, new Scalar(0));
             MatOfRect found = new MatOfRect();
             MatOfDouble weights = new MatOfDouble();
-            hog.detectMultiScale(padded, found, weights, cfg.hogHitThreshold(), new Size(8, 8), new Size(0, 0), 1.05, 2, false);
+            hog.detectMultiScale(padded, found, weights, cfg.hogHitThreshold(), new Size(cfg.hogStride(), cfg.hogStride()), new Size(0, 0), 1.05, 2, false);
             Rect[] rects = found.toArray();
             double[] w = weights.empty() ? new double[rects.length] : weights.toArray();
             for (int i = 0; i < rects.length; i++) {
                 Rect q = rects[i];
                 double k = q.height / WIN_H;
                 double footX = (q.x + q.width / 2.0 - padX) / s + r.x;
-                double footY = (q.y + FOOT_IN_WINDOW * k - padY) / s + r.y;
+                double footY = (q.y + cfg.hogFootRow() * k - padY) / s + r.y;
                 double ew = size.expectedWidth(footX, footY), eh = size.expectedHeight(footX, footY);
                 if (!(eh > 1)) continue;
                 // the pyramid may find a person of another size; keep the found size, centred on the foot
