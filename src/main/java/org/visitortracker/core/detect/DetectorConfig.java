@@ -32,6 +32,7 @@ import org.visitortracker.config.Settings;
  * @param hogMinConfirm     fusion: HOG score above which a HOG box stands without a matching blob
  * @param nmsIou            fusion: boxes overlapping more than this are one person
  * @param coverage          fusion: a blob box covered this much by HOG boxes is already explained by them
+ * @param blobWeight        fusion: a blob box's confidence is its fill times this (HOG boxes score 0.5 to 1)
  * @param minFill           ground-plane: boxes with less foreground than this fraction are dropped
  * @param headProminence    ground-plane: how far (in person heights) a head must rise above the silhouette
  *                          between it and the next head to count as a separate person
@@ -61,6 +62,7 @@ public record DetectorConfig(
         double hogMinConfirm,
         double nmsIou,
         double coverage,
+        double blobWeight,
         double minFill,
         double headProminence) {
 
@@ -95,6 +97,7 @@ public record DetectorConfig(
         check("fusion.nmsIou", nmsIou, 0.05, 1);
         check("fusion.coverage", coverage, 0, 1);
         check("blob.minFill", minFill, 0, 1);
+        check("fusion.blobWeight", blobWeight, 0, 1);
         check("size.headProminence", headProminence, 0, 1);
     }
 
@@ -132,6 +135,7 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "fusion.minHogScore", 1.0, -5, 10),
                 s.getDouble(PREFIX + "fusion.nmsIou", 0.4, 0.05, 1),
                 s.getDouble(PREFIX + "fusion.coverage", 0.5, 0, 1),
+                s.getDouble(PREFIX + "fusion.blobWeight", 0.5, 0, 1),
                 s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1),
                 s.getDouble(PREFIX + "size.headProminence", 1.0, 0, 1));
     }
@@ -139,6 +143,6 @@ public record DetectorConfig(
     public DetectorConfig withMethod(Method m) {
         return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, bootstrapFrames, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, minFill, headProminence);
+                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, blobWeight, minFill, headProminence);
     }
 }

@@ -67,6 +67,12 @@ public final class Detectors {
         }
     }
 
+    /**
+     * Fraction of a standing person's box their silhouette covers (arms and legs leave the corners empty):
+     * a blob box this full is as good as a blob gets, so its confidence is its fill over this, capped at 1.
+     */
+    static final double SILHOUETTE_FILL = 0.5;
+
     /** Blobs interpreted with the person-size prior, optionally fused with HOG run on the moving regions. */
     static final class GroundPlane implements ObjectDetector {
         private final DetectorConfig cfg;
@@ -87,11 +93,14 @@ public final class Detectors {
 
         @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask, List<BoundingBox> hints) {
             List<Detection> fromBlobs = new ArrayList<>();
-            for (Detection d : blobs.detect(frame, mask)) if (d.confidence() >= cfg.minFill()) fromBlobs.add(d);
+            for (Detection d : blobs.detect(frame, mask)) {
+                if (d.confidence() >= cfg.minFill()) {
+                    fromBlobs.add(new Detection(d.frame(), d.box(), Math.min(1, d.confidence() / SILHOUETTE_FILL)));
+                }
+            }
             List<Detection> found;
             if (hog == null) {
-                found = new ArrayList<>();
-                for (Detection d : fromBlobs) found.add(new Detection(d.frame(), d.box(), d.confidence() / 2));
+                found = fromBlobs;
             } else {
                 List<BoundingBox> regions = new ArrayList<>();
                 for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
@@ -105,7 +114,7 @@ public final class Detectors {
                 for (Detection d : hog.detect(frame, frameBgr, regions)) {
                     if (d.confidence() >= cfg.hogMinConfirm() || blobs.fill(d.box()) >= cfg.minFill()) fromHog.add(d);
                 }
-                found = fuse(fromBlobs, fromHog, cfg.nmsIou(), cfg.coverage());
+                found = fuse(fromBlobs, fromHog, cfg.nmsIou(), cfg.coverage(), cfg.blobWeight());
             }
             List<Detection> out = new ArrayList<>(found.size());
             for (Detection d : found) if (cal.inRegion(d.box().footX(), d.box().footY())) out.add(d);
@@ -121,10 +130,10 @@ public final class Detectors {
      * HOG boxes are kept after non-maximum suppression; a blob box is added where HOG boxes cover less than
      * {@code coverage} of it and none overlaps it by more than {@code nmsIou} (a person HOG missed: occluded,
      * cut by the border, a colour too close to the pavement's for gradients).
-     * Confidence: HOG boxes 0.5 + score/2 capped at 1, blob boxes their foreground fill / 2, so a tracker can
-     * prefer HOG-confirmed people.
+     * Confidence: HOG boxes 0.5 + score/2 capped at 1, blob boxes their fill confidence times {@code blobWeight}
+     * (below 1: a tracker that starts tracks only on confident boxes then waits for HOG to confirm a blob).
      */
-    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage) {
+    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage, double blobWeight) {
         List<Detection> h = nms(hog, nmsIou);
         List<Detection> out = new ArrayList<>();
         for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + Math.max(0, d.confidence()) / 2)));
@@ -136,7 +145,7 @@ public final class Detectors {
                 inter += d.box().intersection(b.box());
             }
             covered |= inter >= coverage * b.box().area();
-            if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() / 2));
+            if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() * blobWeight));
         }
         return out;
     }
