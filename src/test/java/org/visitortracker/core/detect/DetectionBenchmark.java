@@ -53,6 +53,7 @@ public final class DetectionBenchmark {
         if (!cap.isOpened()) throw new IllegalArgumentException("cannot open " + args[0]);
         Mat frame = new Mat();
         long detectNs = 0, trackNs = 0, t0 = System.nanoTime();
+        long cpu0 = processCpuNanos();
         int n = 0;
         boolean track = s.getBoolean("bench.track", true);
         // vtest.avi's container says 10 fps, PETS09-S2L1 is 7 fps: the tracker's seconds need the true rate
@@ -89,6 +90,7 @@ public final class DetectionBenchmark {
         }
         if (tracker != null) tracks.addAll(tracker.finish());
         double total = (System.nanoTime() - t0) / 1e9;
+        double cpu = (processCpuNanos() - cpu0) / 1e9;
         cap.release();
         if (out.getParent() != null) Files.createDirectories(out.getParent());
         try (BufferedWriter w = Files.newBufferedWriter(out)) {
@@ -99,6 +101,9 @@ public final class DetectionBenchmark {
         }
         System.out.printf(Locale.ROOT, "method=%s frames=%d detections=%d detect-fps=%.1f track+histogram-fps=%.1f end-to-end-fps=%.1f (decode+detect+histograms+track)%n",
                 cfg.method(), n, all.size(), n / (detectNs / 1e9), trackNs == 0 ? 0 : n / (trackNs / 1e9), n / total);
+        // wall-clock fps depends on what else the machine runs; frames per CPU-second of this process (all its
+        // threads, JIT and GC included) is what one free core would give
+        System.out.printf(Locale.ROOT, "cpu-seconds=%.1f frames-per-cpu-second=%.1f wall-seconds=%.1f%n", cpu, n / cpu, total);
         if (!args[1].equals("-")) {
             double[] pr = precisionRecall(MotFile.read(Path.of(args[1])), all, n, 0.5);
             System.out.printf(Locale.ROOT, "precision=%.3f recall=%.3f tp=%d fp=%d fn=%d%n", pr[0], pr[1], (int) pr[2], (int) pr[3], (int) pr[4]);
@@ -112,6 +117,11 @@ public final class DetectionBenchmark {
                         tcfg.method(), m.mota(), m.idf1(), m.hota(), m.fp(), m.fn(), m.idsw(), tf);
             }
         }
+    }
+
+    private static long processCpuNanos() {
+        var os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : 0;
     }
 
     /** Debug picture: gt green, detections red (thickness by confidence), mask in the blue channel. */
