@@ -47,7 +47,10 @@ public interface PipelineFactory {
 
     default SpeedEstimator newSpeedEstimator() {
         AnalysisConfig a = analysis();
-        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), a.speedLimit(), a.speedRearmRatio());
+        // Without a ground plane speeds are in pixels per second, with a limit of their own.
+        double limit = groundProjection() != null ? a.speedLimit() : a.speedLimitPixels();
+        int sustain = (int) Math.max(1, Math.round(a.speedAlarmSeconds() * frameRate()));
+        return new SpeedEstimator(frameRate(), a.kinematicsWindow(), limit, a.speedRearmRatio(), sustain);
     }
 
     default DirectionEstimator newDirectionEstimator() {
