@@ -4,7 +4,8 @@ import org.visitortracker.config.ConfigException;
 import org.visitortracker.config.Settings;
 
 /**
- * How {@link FrameSource} treats a camera that drops ({@code detector.source.*} keys).
+ * How {@link FrameSource} treats a camera that drops ({@code detector.source.*} keys, documented in
+ * docs/detection.md; not in agents.properties, since the pipeline reads frames through its own readers).
  *
  * @param reconnectInitialMillis wait before the first reconnect; doubled after each failed attempt
  * @param reconnectMaxMillis     longest wait between two attempts
