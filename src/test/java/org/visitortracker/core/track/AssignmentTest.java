@@ -2,65 +2,22 @@ package org.visitortracker.core.track;
 
 import org.junit.jupiter.api.Test;
 import org.visitortracker.core.track.internal.GatedAssignment;
-import org.visitortracker.core.track.internal.HungarianSolver;
 
-import java.util.HashSet;
 import java.util.List;
-import java.util.Random;
-import java.util.Set;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 class AssignmentTest {
 
-    @Test
-    void solvesAKnownSquareProblem() {
-        double[][] c = {{4, 1, 3}, {2, 0, 5}, {3, 2, 2}};
-        assertArrayEquals(new int[]{1, 0, 2}, HungarianSolver.solve(c));
-    }
+    // The solver itself (exactness, SciPy ties, degenerate input) is tested in core.assign.HungarianAssignmentTest.
 
     @Test
-    void matchesBruteForceOnRandomRectangularMatrices() {
-        Random rnd = new Random(42);
-        for (int trial = 0; trial < 300; trial++) {
-            int n = 1 + rnd.nextInt(6), m = 1 + rnd.nextInt(6);
-            double[][] c = new double[n][m];
-            for (double[] r : c) for (int j = 0; j < m; j++) r[j] = rnd.nextInt(20) - 5;
-            int[] a = HungarianSolver.solve(c);
-            double got = 0;
-            Set<Integer> cols = new HashSet<>();
-            int assigned = 0;
-            for (int i = 0; i < n; i++) {
-                if (a[i] >= 0) { got += c[i][a[i]]; assigned++; assertTrue(cols.add(a[i]), "column used twice"); }
-            }
-            assertEquals(Math.min(n, m), assigned);
-            assertEquals(brute(c, 0, new boolean[m], Math.min(n, m)), got, 1e-9, "trial " + trial);
-        }
-    }
-
-    /** Minimum over assignments of min(n,m) pairs, rows or columns left out when the matrix is not square. */
-    private static double brute(double[][] c, int row, boolean[] used, int need) {
-        int n = c.length, m = c[0].length;
-        if (need == 0) return 0;
-        if (n - row < need) return Double.POSITIVE_INFINITY;
-        double best = brute(c, row + 1, used, need); // skip this row (only possible when n > m)
-        for (int j = 0; j < m; j++) {
-            if (used[j]) continue;
-            used[j] = true;
-            best = Math.min(best, c[row][j] + brute(c, row + 1, used, need - 1));
-            used[j] = false;
-        }
-        return best;
-    }
-
-    @Test
-    void emptyAndDegenerateInputs() {
-        assertEquals(0, HungarianSolver.solve(new double[0][0]).length);
-        assertArrayEquals(new int[]{-1, -1}, HungarianSolver.solve(new double[2][0]));
-        assertThrows(IllegalArgumentException.class, () -> HungarianSolver.solve(new double[][]{{1, Double.NaN}}));
+    void gatedAssignmentOfNothingAllowedIsEmpty() {
+        double N = Double.NaN, I = Double.POSITIVE_INFINITY;
+        assertTrue(GatedAssignment.solve(new double[0][0]).isEmpty());
+        assertTrue(GatedAssignment.solve(new double[2][0]).isEmpty());
+        assertTrue(GatedAssignment.solve(new double[][]{{N, I}, {I, N}}).isEmpty());
     }
 
     @Test
