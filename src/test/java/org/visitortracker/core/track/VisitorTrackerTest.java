@@ -69,9 +69,11 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
                 .walk(1, 6, 680, 100, -6, 0, 61, 100)
                 .walk(2, 12, 100, 300, 2, 0, 1, 100)
                 .build(0.95);
-        Map<Integer, Set<Integer>> with = s.idsPerPerson(s.run(create(), true, null));
+        // a 3 s absence needs a search window longer than the default 2 s
+        TrackerConfig c = cfg("tracker.search-seconds", "4");
+        Map<Integer, Set<Integer>> with = s.idsPerPerson(s.run(create(c, newSearch(c)), true, null));
         assertEquals(1, with.get(1).size(), with.toString());
-        Map<Integer, Set<Integer>> without = s.idsPerPerson(s.run(create(), false, null));
+        Map<Integer, Set<Integer>> without = s.idsPerPerson(s.run(create(c, newSearch(c)), false, null));
         assertEquals(2, without.get(1).size(), "motion alone cannot explain the turn: " + without);
     }
 
