@@ -20,7 +20,7 @@ import java.util.Map;
  * radius + search-appearance-weight * (1 - histogram correlation) when both histograms exist; the
  * assignment is exact (Hungarian) over all lost visitors and candidates of the frame.
  * A detection outside the motion gate is still a candidate when both histograms exist and correlate
- * at least {@code similarity-threshold} (re-entry elsewhere); cost 1 + appearance term, so any
+ * at least {@code search-reentry-similarity} (re-entry elsewhere); cost 1 + appearance term, so any
  * motion-consistent candidate wins. Visitors lost longer than {@code search-seconds} are not searched.
  */
 public final class MotionAppearanceSearch implements LostVisitorSearch {
@@ -72,9 +72,10 @@ public final class MotionAppearanceSearch implements LostVisitorSearch {
         double appearanceCost = Double.isNaN(sim) ? 0 : cfg.searchAppearanceWeight() * (1 - sim);
         if (d <= radius) return d / radius + appearanceCost;
         // Outside the motion gate (came back elsewhere, turned round while out of sight): only a
-        // histogram as similar as the paper's threshold brings the visitor back, ranked after every
-        // motion-consistent candidate.
-        if (!Double.isNaN(sim) && sim >= cfg.similarityThreshold()) return 1 + appearanceCost;
+        // nearly identical histogram brings the visitor back, ranked after every motion-consistent
+        // candidate. Not the paper's 0.8: on PETS09-S2L1 14 % of pairs of different people correlate
+        // at least 0.8 (half of the same person's pairs do), and such re-entries cost IDF1.
+        if (!Double.isNaN(sim) && sim >= cfg.searchReentrySimilarity()) return 1 + appearanceCost;
         return Double.NaN;
     }
 

@@ -25,6 +25,7 @@ public record TrackerConfig(
         double searchGateGrowth,
         double searchSizeRatio,
         double searchAppearanceWeight,
+        double searchReentrySimilarity,
         double kalmanPositionNoise,
         double kalmanVelocityNoise,
         double kalmanMeasurementNoise,
@@ -55,6 +56,7 @@ public record TrackerConfig(
         range("search-gate-growth", searchGateGrowth, 0, 100);
         range("search-size-ratio", searchSizeRatio, 1, 10);
         range("search-appearance-weight", searchAppearanceWeight, 0, 10);
+        range("search-reentry-similarity", searchReentrySimilarity, -1, 1);
         if (!(kalmanPositionNoise > 0 && kalmanPositionNoise <= 10)) {
             throw new ConfigException(PREFIX + "kalman-position-noise", kalmanPositionNoise + " is out of range; allowed above 0 up to 10");
         }
@@ -101,6 +103,7 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "search-gate-growth", 0.1, 0, 100),
                 s.getDouble(PREFIX + "search-size-ratio", 1.5, 1, 10),
                 s.getDouble(PREFIX + "search-appearance-weight", 1.0, 0, 10),
+                s.getDouble(PREFIX + "search-reentry-similarity", 0.95, -1, 1),
                 s.getDouble(PREFIX + "kalman-position-noise", 0.025, 0, 10),
                 s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
                 s.getDouble(PREFIX + "kalman-measurement-noise", 0.0375, 0, 10),
