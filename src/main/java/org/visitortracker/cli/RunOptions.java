@@ -14,6 +14,8 @@ import java.util.Map;
 /** What to track and with which configuration: shared by {@code run} and {@code join}, which must describe the same run. */
 final class RunOptions {
     static final String DEMO_VIDEO = "data/vtest.avi";
+    /** The demo video's true frame rate and size (PETS09-S2L1); its AVI header claims 10 fps. */
+    static final String DEMO_SEQINFO = "data/vtest.seqinfo.ini";
 
     @Option(names = "--source", paramLabel = "FILE|DIR|URL",
             description = "Video file, image folder (sorted by name) or camera URL (HTTP MJPEG, RTSP). Default: the demo video " + DEMO_VIDEO + ".")
@@ -57,7 +59,10 @@ final class RunOptions {
 
     ConfiguredPipeline pipeline(Settings s) {
         if (maxFrames < 0) throw new IllegalArgumentException("--max-frames must be >= 0");
-        return new ConfiguredPipeline(new RunSpec(effectiveSource(), detections, seqinfo, sequenceName, maxFrames), s);
+        String src = effectiveSource();
+        Path info = seqinfo;
+        if (info == null && DEMO_VIDEO.equals(src) && Files.isRegularFile(Path.of(DEMO_SEQINFO))) info = Path.of(DEMO_SEQINFO);
+        return new ConfiguredPipeline(new RunSpec(src, detections, info, sequenceName, maxFrames), s);
     }
 
     /** After every component read its keys: a key nobody read is a typo. */

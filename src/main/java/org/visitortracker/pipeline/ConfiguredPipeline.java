@@ -60,9 +60,10 @@ public final class ConfiguredPipeline implements PipelineFactory {
         if (probe == null && seq == null) {
             throw new IllegalArgumentException("--detections without --source needs --seqinfo (frame rate and size)");
         }
+        // a source names the run by its own name (vtest.avi -> vtest); seqinfo.ini lends frame rate and size
         name = spec.sequenceName() != null ? spec.sequenceName()
-                : seq != null ? seq.name()
-                : baseName(spec.source());
+                : spec.source() != null ? baseName(spec.source())
+                : seq.name();
         double f = seq != null ? seq.frameRate() : probe.fps();
         double folderFps = s.getDouble("source.fps", 25, 0.1, 1000);
         if (!(f > 0)) f = folderFps; // image folders carry no frame rate

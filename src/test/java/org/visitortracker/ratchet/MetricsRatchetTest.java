@@ -58,7 +58,7 @@ class MetricsRatchetTest {
         Path video = Path.of("data/vtest.avi");
         if (Files.isRegularFile(video)) {
             Path res = out.resolve("video").resolve("PETS09-S2L1.txt");
-            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(video.toString(), null, null, "PETS09-S2L1", 0), settings);
+            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(video.toString(), null, Path.of("data/vtest.seqinfo.ini"), "PETS09-S2L1", 0), settings);
             SingleThreadRunner.run(new RunContext(p, null, res, null));
             measured.put("video/PETS09-S2L1", figures(scorer.scoreFiles(root.resolve("PETS09-S2L1/gt/gt.txt"), res)));
         }
