@@ -130,13 +130,13 @@ public final class Detectors {
      * HOG boxes are kept after non-maximum suppression; a blob box is added where HOG boxes cover less than
      * {@code coverage} of it and none overlaps it by more than {@code nmsIou} (a person HOG missed: occluded,
      * cut by the border, a colour too close to the pavement's for gradients).
-     * Confidence: HOG boxes 0.5 + score/2 capped at 1, blob boxes their fill confidence times {@code blobWeight}
+     * Confidence: HOG boxes {@link #hogConfidence}, blob boxes their fill confidence times {@code blobWeight}
      * (below 1: a tracker that starts tracks only on confident boxes then waits for HOG to confirm a blob).
      */
     static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage, double blobWeight) {
         List<Detection> h = nms(hog, nmsIou);
         List<Detection> out = new ArrayList<>();
-        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + Math.max(0, d.confidence()) / 2)));
+        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), hogConfidence(d.confidence())));
         for (Detection b : blobs) {
             boolean covered = false;
             double inter = 0;
@@ -148,6 +148,15 @@ public final class Detectors {
             if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() * blobWeight));
         }
         return out;
+    }
+
+    /**
+     * A HOG SVM margin s as a score in [0.5, 1): 1 - exp(-2 max(s, 0)) / 2, so 0 (the decision boundary) is 0.5,
+     * 0.5 is 0.82, 1 is 0.93, 2 is 0.99: the range of a CNN detector's scores (det.txt's run 0.5 to 1), which is
+     * what the tracker's thresholds are set against.
+     */
+    static double hogConfidence(double margin) {
+        return 1 - Math.exp(-2 * Math.max(0, margin)) / 2;
     }
 
     /** Greedy non-maximum suppression by confidence. */

@@ -19,7 +19,9 @@ class FusionTest {
                 new Detection(1, new BoundingBox(300, 100, 30, 85), 0.8));  // HOG missed this one
         List<Detection> out = Detectors.fuse(blobs, hog, 0.4, 0.5, 0.5);
         assertEquals(2, out.size(), out.toString());
-        assertEquals(1.0, out.get(0).confidence(), 1e-9);           // 0.5 + 1.2 / 2, capped
+        assertEquals(Detectors.hogConfidence(1.2), out.get(0).confidence(), 1e-9);
+        assertEquals(0.5, Detectors.hogConfidence(0), 1e-12);
+        assertEquals(0.5, Detectors.hogConfidence(-1), 1e-12);
         assertEquals(300, out.get(1).box().x());
         assertEquals(0.4, out.get(1).confidence(), 1e-9);           // blob weight 0.5 x 0.8
     }
