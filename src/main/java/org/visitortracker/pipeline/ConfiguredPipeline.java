@@ -6,6 +6,7 @@ import org.visitortracker.config.Settings;
 import org.visitortracker.core.analysis.GroundProjection;
 import org.visitortracker.core.detect.BackgroundModel;
 import org.visitortracker.core.detect.DetectorConfig;
+import org.visitortracker.core.detect.FrameSourceConfig;
 import org.visitortracker.core.detect.Detectors;
 import org.visitortracker.core.detect.ObjectDetector;
 import org.visitortracker.core.histogram.HistogramConfig;
@@ -37,8 +38,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
     private final AnalysisConfig analysis;
     private final Calibration calibration;
     private final HistogramConfig histogram;
-    private final int maxReconnects;
-    private final long backoffMillis;
+    private final FrameSourceConfig sourceConfig;
     private final double minScore;
     private final String name;
     private final double fps;
@@ -51,12 +51,11 @@ public final class ConfiguredPipeline implements PipelineFactory {
         tracker = TrackerConfig.from(s);
         analysis = AnalysisConfig.from(s);
         histogram = HistogramConfig.from(s);
-        maxReconnects = s.getInt("source.max-reconnects", 5, 0, 1_000_000);
-        backoffMillis = s.getInt("source.reconnect-backoff-ms", 500, 1, 600_000);
+        sourceConfig = FrameSourceConfig.from(s);
         minScore = s.getDouble("detections.min-score", 0, -1e9, 1e9);
 
         SeqInfo seq = spec.seqinfo() == null ? null : SeqInfo.read(spec.seqinfo());
-        FrameReaders.Probe probe = spec.source() == null ? null : FrameReaders.probe(spec.source());
+        FrameReaders.Probe probe = spec.source() == null ? null : FrameReaders.probe(spec.source(), sourceConfig);
         if (probe == null && seq == null) {
             throw new IllegalArgumentException("--detections without --source needs --seqinfo (frame rate and size)");
         }
@@ -65,12 +64,11 @@ public final class ConfiguredPipeline implements PipelineFactory {
                 : spec.source() != null ? baseName(spec.source())
                 : seq.name();
         double f = seq != null ? seq.frameRate() : probe.fps();
-        double folderFps = s.getDouble("source.fps", 25, 0.1, 1000);
-        if (!(f > 0)) f = folderFps; // image folders carry no frame rate
+        if (!(f > 0)) f = sourceConfig.folderFrameRate(); // a camera that declares no rate
         fps = f;
         width = probe != null ? probe.width() : seq.width();
         height = probe != null ? probe.height() : seq.height();
-        int length = seq != null ? seq.length() : (probe.frames() > 0 ? probe.frames() : 0);
+        int length = seq != null ? seq.length() : (int) Math.max(0, probe.frames());
         maxFrames = spec.maxFrames() > 0 ? (length > 0 ? Math.min(length, spec.maxFrames()) : spec.maxFrames()) : length;
         detections = spec.detections() == null ? null : MotFile.readDetections(spec.detections(), minScore);
         calibration = loadCalibration(s.getString("geometry.calibration", "auto"), name);
@@ -124,7 +122,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
 
     @Override
     public Stages.FrameReader openFrames() {
-        return spec.source() == null ? null : FrameReaders.open(spec.source(), maxReconnects, backoffMillis);
+        return spec.source() == null ? null : FrameReaders.open(spec.source(), sourceConfig);
     }
 
     @Override

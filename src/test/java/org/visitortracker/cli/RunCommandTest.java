@@ -69,7 +69,7 @@ class RunCommandTest {
 
         Result missing = run("run", "--source", out.resolve("nope.avi").toString(), "--out", out.toString());
         assertEquals(2, missing.code());
-        assertEquals("visitor-tracker: source not found: " + out.resolve("nope.avi"), missing.err().strip());
+        assertEquals("visitor-tracker: video file not found: " + out.resolve("nope.avi"), missing.err().strip());
 
         Result noSeqinfo = run("run", "--detections", s.resolve("det/det.txt").toString(), "--out", out.toString());
         assertEquals(2, noSeqinfo.code());

@@ -77,7 +77,7 @@ class CameraSourceTest {
         OpenCv.load();
         serve(2);
         int frames = 0;
-        try (Stages.FrameReader r = FrameReaders.open(url(), 3, 1)) {
+        try (Stages.FrameReader r = FrameReaders.open(url(), new org.visitortracker.core.detect.FrameSourceConfig(1, 4, 3, 25))) {
             Mat m = new Mat();
             while (r.next(m)) {
                 assertEquals(160, m.cols());
@@ -95,7 +95,7 @@ class CameraSourceTest {
     void anUnreachableCameraIsAClearError() {
         OpenCv.load();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> FrameReaders.open("http://127.0.0.1:9/none.mjpg", 0, 1));
+                () -> FrameReaders.open("http://127.0.0.1:9/none.mjpg", org.visitortracker.core.detect.FrameSourceConfig.defaults()));
         assertTrue(e.getMessage().startsWith("cannot open camera http://127.0.0.1:9/none.mjpg"), e.getMessage());
     }
 }
