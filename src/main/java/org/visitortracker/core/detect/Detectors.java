@@ -51,9 +51,13 @@ public final class Detectors {
         }
 
         @Override public List<Detection> detect(int frame, Mat frameBgr) {
+            return detect(frame, frameBgr, List.of());
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr, List<BoundingBox> hints) {
             mask = bg.apply(frameBgr);
-            // the cheap test first: no motion, nothing to look for
-            return bg.hasMotion() ? objects.detect(frame, frameBgr, mask) : List.of();
+            // the cheap test first: no motion and nobody seen last frame, nothing to look for
+            return bg.hasMotion() || !hints.isEmpty() ? objects.detect(frame, frameBgr, mask, hints) : List.of();
         }
         @Override public Mat lastMask() { return mask; }
         @Override public double motionFraction() { return bg.motionFraction(); }
@@ -62,6 +66,12 @@ public final class Detectors {
             objects.close();
         }
     }
+
+    /**
+     * Fraction of a standing person's box their silhouette covers (arms and legs leave the corners empty):
+     * a blob box this full is as good as a blob gets, so its confidence is its fill over this, capped at 1.
+     */
+    static final double SILHOUETTE_FILL = 0.5;
 
     /** Blobs interpreted with the person-size prior, optionally fused with HOG run on the moving regions. */
     static final class GroundPlane implements ObjectDetector {
@@ -78,21 +88,33 @@ public final class Detectors {
         }
 
         @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask) {
+            return detect(frame, frameBgr, mask, List.of());
+        }
+
+        @Override public List<Detection> detect(int frame, Mat frameBgr, Mat mask, List<BoundingBox> hints) {
             List<Detection> fromBlobs = new ArrayList<>();
-            for (Detection d : blobs.detect(frame, mask)) if (d.confidence() >= cfg.minFill()) fromBlobs.add(d);
+            for (Detection d : blobs.detect(frame, mask)) {
+                if (d.confidence() >= cfg.minFill()) {
+                    fromBlobs.add(new Detection(d.frame(), d.box(), Math.min(1, d.confidence() / SILHOUETTE_FILL)));
+                }
+            }
             List<Detection> found;
             if (hog == null) {
-                found = new ArrayList<>();
-                for (Detection d : fromBlobs) found.add(new Detection(d.frame(), d.box(), d.confidence() / 2));
+                found = fromBlobs;
             } else {
                 List<BoundingBox> regions = new ArrayList<>();
                 for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) regions.add(b.box());
+                for (BoundingBox h : hints) {
+                    boolean seen = false;
+                    for (GroundPlaneBlobDetector.Blob b : blobs.lastBlobs()) if (b.box().intersection(h) > 0.5 * h.area()) { seen = true; break; }
+                    if (!seen) regions.add(h);
+                }
                 List<Detection> fromHog = new ArrayList<>();
                 // a weak HOG window must stand on moving pixels; a strong one stands alone (a visitor who stopped)
                 for (Detection d : hog.detect(frame, frameBgr, regions)) {
                     if (d.confidence() >= cfg.hogMinConfirm() || blobs.fill(d.box()) >= cfg.minFill()) fromHog.add(d);
                 }
-                found = fuse(fromBlobs, fromHog, cfg.nmsIou(), cfg.coverage());
+                found = fuse(fromBlobs, fromHog, cfg.nmsIou(), cfg.coverage(), cfg.blobWeight());
             }
             List<Detection> out = new ArrayList<>(found.size());
             for (Detection d : found) if (cal.inRegion(d.box().footX(), d.box().footY())) out.add(d);
@@ -108,13 +130,13 @@ public final class Detectors {
      * HOG boxes are kept after non-maximum suppression; a blob box is added where HOG boxes cover less than
      * {@code coverage} of it and none overlaps it by more than {@code nmsIou} (a person HOG missed: occluded,
      * cut by the border, a colour too close to the pavement's for gradients).
-     * Confidence: HOG boxes 0.5 + score/2 capped at 1, blob boxes their foreground fill / 2, so a tracker can
-     * prefer HOG-confirmed people.
+     * Confidence: HOG boxes {@link #hogConfidence}, blob boxes their fill confidence times {@code blobWeight}
+     * (below 1: a tracker that starts tracks only on confident boxes then waits for HOG to confirm a blob).
      */
-    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage) {
+    static List<Detection> fuse(List<Detection> blobs, List<Detection> hog, double nmsIou, double coverage, double blobWeight) {
         List<Detection> h = nms(hog, nmsIou);
         List<Detection> out = new ArrayList<>();
-        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), Math.min(1, 0.5 + Math.max(0, d.confidence()) / 2)));
+        for (Detection d : h) out.add(new Detection(d.frame(), d.box(), hogConfidence(d.confidence())));
         for (Detection b : blobs) {
             boolean covered = false;
             double inter = 0;
@@ -123,9 +145,18 @@ public final class Detectors {
                 inter += d.box().intersection(b.box());
             }
             covered |= inter >= coverage * b.box().area();
-            if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() / 2));
+            if (!covered) out.add(new Detection(b.frame(), b.box(), b.confidence() * blobWeight));
         }
         return out;
+    }
+
+    /**
+     * A HOG SVM margin s as a score in [0.5, 1): 1 - exp(-2 max(s, 0)) / 2, so 0 (the decision boundary) is 0.5,
+     * 0.5 is 0.82, 1 is 0.93, 2 is 0.99: the range of a CNN detector's scores (det.txt's run 0.5 to 1), which is
+     * what the tracker's thresholds are set against.
+     */
+    static double hogConfidence(double margin) {
+        return 1 - Math.exp(-2 * Math.max(0, margin)) / 2;
     }
 
     /** Greedy non-maximum suppression by confidence. */

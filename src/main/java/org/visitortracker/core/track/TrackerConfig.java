@@ -25,6 +25,7 @@ public record TrackerConfig(
         double searchGateGrowth,
         double searchSizeRatio,
         double searchAppearanceWeight,
+        double searchReentrySimilarity,
         double kalmanPositionNoise,
         double kalmanVelocityNoise,
         double kalmanMeasurementNoise,
@@ -55,6 +56,7 @@ public record TrackerConfig(
         range("search-gate-growth", searchGateGrowth, 0, 100);
         range("search-size-ratio", searchSizeRatio, 1, 10);
         range("search-appearance-weight", searchAppearanceWeight, 0, 10);
+        range("search-reentry-similarity", searchReentrySimilarity, -1, 1);
         if (!(kalmanPositionNoise > 0 && kalmanPositionNoise <= 10)) {
             throw new ConfigException(PREFIX + "kalman-position-noise", kalmanPositionNoise + " is out of range; allowed above 0 up to 10");
         }
@@ -95,12 +97,13 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "high-score", 0.9, 0, 1),
                 s.getBoolean(PREFIX + "low-score-stage", true),
                 s.getDouble(PREFIX + "low-iou-threshold", 0.3, 0, 1),
-                s.getDouble(PREFIX + "appearance-weight", 0.5, 0, 10),
-                s.getDouble(PREFIX + "search-seconds", 8, 0, 3600),
+                s.getDouble(PREFIX + "appearance-weight", 1.0, 0, 10),
+                s.getDouble(PREFIX + "search-seconds", 2, 0, 3600),
                 s.getDouble(PREFIX + "search-gate", 1.0, 0, 100),
                 s.getDouble(PREFIX + "search-gate-growth", 0.1, 0, 100),
                 s.getDouble(PREFIX + "search-size-ratio", 1.5, 1, 10),
                 s.getDouble(PREFIX + "search-appearance-weight", 1.0, 0, 10),
+                s.getDouble(PREFIX + "search-reentry-similarity", 0.95, -1, 1),
                 s.getDouble(PREFIX + "kalman-position-noise", 0.025, 0, 10),
                 s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
                 s.getDouble(PREFIX + "kalman-measurement-noise", 0.0375, 0, 10),

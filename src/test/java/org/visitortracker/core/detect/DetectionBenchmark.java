@@ -53,12 +53,17 @@ public final class DetectionBenchmark {
         if (!cap.isOpened()) throw new IllegalArgumentException("cannot open " + args[0]);
         Mat frame = new Mat();
         long detectNs = 0, trackNs = 0, t0 = System.nanoTime();
+        long cpu0 = processCpuNanos();
         int n = 0;
         boolean track = s.getBoolean("bench.track", true);
+        // vtest.avi's container says 10 fps, PETS09-S2L1 is 7 fps: the tracker's seconds need the true rate
+        double fps = s.getDouble("bench.fps", 7, 0.1, 1000);
+        boolean useHints = s.getBoolean("bench.hints", true);
+        List<BoundingBox> hints = List.of();
         org.visitortracker.core.histogram.HistogramConfig hcfg = org.visitortracker.core.histogram.HistogramConfig.from(s);
         org.visitortracker.core.track.TrackerConfig tcfg = org.visitortracker.core.track.TrackerConfig.from(s);
         org.visitortracker.core.track.MultiObjectTracker tracker = track
-                ? org.visitortracker.core.track.Trackers.create(tcfg, cap.get(Videoio.CAP_PROP_FPS)) : null;
+                ? org.visitortracker.core.track.Trackers.create(tcfg, fps) : null;
         List<org.visitortracker.core.model.TrackedObject> tracks = new ArrayList<>();
         if (!s.unknownKeys().isEmpty()) throw new IllegalArgumentException("unknown keys " + s.unknownKeys());
         try (PersonDetector det = Detectors.create(cfg, cal);
@@ -66,12 +71,17 @@ public final class DetectionBenchmark {
             while (n < maxFrames && cap.read(frame) && !frame.empty()) {
                 n++;
                 long a = System.nanoTime();
-                List<Detection> found = det.detect(n, frame);
+                List<Detection> found = det.detect(n, frame, hints);
                 long b = System.nanoTime();
                 detectNs += b - a;
                 if (tracker != null) {
                     var apps = hist.extractAll(frame, found, det.lastMask());
-                    tracks.addAll(tracker.update(n, found, apps).tracked());
+                    var tracked = tracker.update(n, found, apps).tracked();
+                    tracks.addAll(tracked);
+                    if (useHints) {
+                        hints = new ArrayList<>();
+                        for (var t : tracked) hints.add(t.box());
+                    }
                     trackNs += System.nanoTime() - b;
                 }
                 all.addAll(found);
@@ -80,6 +90,7 @@ public final class DetectionBenchmark {
         }
         if (tracker != null) tracks.addAll(tracker.finish());
         double total = (System.nanoTime() - t0) / 1e9;
+        double cpu = (processCpuNanos() - cpu0) / 1e9;
         cap.release();
         if (out.getParent() != null) Files.createDirectories(out.getParent());
         try (BufferedWriter w = Files.newBufferedWriter(out)) {
@@ -90,6 +101,9 @@ public final class DetectionBenchmark {
         }
         System.out.printf(Locale.ROOT, "method=%s frames=%d detections=%d detect-fps=%.1f track+histogram-fps=%.1f end-to-end-fps=%.1f (decode+detect+histograms+track)%n",
                 cfg.method(), n, all.size(), n / (detectNs / 1e9), trackNs == 0 ? 0 : n / (trackNs / 1e9), n / total);
+        // wall-clock fps depends on what else the machine runs; frames per CPU-second of this process (all its
+        // threads, JIT and GC included) is what one free core would give
+        System.out.printf(Locale.ROOT, "cpu-seconds=%.1f frames-per-cpu-second=%.1f wall-seconds=%.1f%n", cpu, n / cpu, total);
         if (!args[1].equals("-")) {
             double[] pr = precisionRecall(MotFile.read(Path.of(args[1])), all, n, 0.5);
             System.out.printf(Locale.ROOT, "precision=%.3f recall=%.3f tp=%d fp=%d fn=%d%n", pr[0], pr[1], (int) pr[2], (int) pr[3], (int) pr[4]);
@@ -103,6 +117,11 @@ public final class DetectionBenchmark {
                         tcfg.method(), m.mota(), m.idf1(), m.hota(), m.fp(), m.fn(), m.idsw(), tf);
             }
         }
+    }
+
+    private static long processCpuNanos() {
+        var os = java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean sun ? sun.getProcessCpuTime() : 0;
     }
 
     /** Debug picture: gt green, detections red (thickness by confidence), mask in the blue channel. */
