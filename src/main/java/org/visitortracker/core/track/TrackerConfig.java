@@ -81,6 +81,18 @@ public record TrackerConfig(
         }
     }
 
+    /**
+     * The same settings with another split between the first and the second association stage. The
+     * split is a property of the detector's score scale (ByteTrack sets it per detector), so a pipeline
+     * that feeds its own detector's boxes sets it from the detector's configuration.
+     */
+    public TrackerConfig withHighScore(double score) {
+        return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, maxAge,
+                score, lowScoreStage, lowIouThreshold, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
+                searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
+                kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds);
+    }
+
     public static TrackerConfig defaults() {
         return from(Settings.empty());
     }
