@@ -32,4 +32,16 @@ public record AssociationStep(int frame, List<Detection> detections, List<ColorH
 
     /** A detection no active track took, with its appearance (null when unknown). */
     public record UnmatchedDetection(int index, Detection detection, ColorHistogram appearance) {}
+
+    /**
+     * The input rules of {@link MultiObjectTracker#associate}: one frame at a time, frames increasing,
+     * appearances (when given) one per detection.
+     */
+    static void checkInput(AssociationStep pending, int lastFrame, int frame, List<Detection> detections, List<ColorHistogram> appearances) {
+        if (pending != null) throw new IllegalStateException("complete() was not called for frame " + pending.frame());
+        if (frame <= lastFrame) throw new IllegalArgumentException("frames must increase: " + frame + " after " + lastFrame);
+        if (appearances != null && appearances.size() != detections.size()) {
+            throw new IllegalArgumentException(appearances.size() + " appearances for " + detections.size() + " detections");
+        }
+    }
 }

@@ -3,11 +3,8 @@ package org.visitortracker.core.track;
 import org.visitortracker.core.track.internal.GreedyMatcher;
 
 import java.util.ArrayList;
-import java.util.Collection;
 import java.util.HashSet;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 
 /**
  * Lost-visitor search of {@link PaperTracker}: the paper's rule applied to visitors not seen lately:
@@ -15,27 +12,11 @@ import java.util.Map;
  * {@code similarity-threshold} is that visitor (best first, one to one). No motion, no time limit:
  * the paper keeps every visitor it has seen. Without histograms it finds nobody.
  */
-public final class HistogramSearch implements LostVisitorSearch {
+public final class HistogramSearch extends LostVisitorStore {
     private final double threshold;
-    private final Map<Integer, LostVisitor> lost = new LinkedHashMap<>();
 
     public HistogramSearch(double similarityThreshold) {
         this.threshold = similarityThreshold;
-    }
-
-    @Override
-    public void onLost(LostVisitor visitor) {
-        lost.put(visitor.id(), visitor);
-    }
-
-    @Override
-    public void forget(int visitorId) {
-        lost.remove(visitorId);
-    }
-
-    @Override
-    public Collection<Integer> lostIds() {
-        return List.copyOf(lost.keySet());
     }
 
     @Override

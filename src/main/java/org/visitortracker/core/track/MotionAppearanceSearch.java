@@ -5,10 +5,7 @@ import org.visitortracker.core.model.ColorHistogram;
 import org.visitortracker.core.track.internal.GatedAssignment;
 
 import java.util.ArrayList;
-import java.util.Collection;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 
 /**
  * Lost-visitor search of {@link VisitorTracker}: each lost visitor is expected at its last centre
@@ -23,32 +20,16 @@ import java.util.Map;
  * at least {@code search-reentry-similarity} (re-entry elsewhere); cost 1 + appearance term, so any
  * motion-consistent candidate wins. Visitors lost longer than {@code search-seconds} are not searched.
  */
-public final class MotionAppearanceSearch implements LostVisitorSearch {
+public final class MotionAppearanceSearch extends LostVisitorStore {
     private final TrackerConfig cfg;
     private final double frameRate;
     private final int maxFrames;
-    private final Map<Integer, LostVisitor> lost = new LinkedHashMap<>();
 
     public MotionAppearanceSearch(TrackerConfig cfg, double frameRate) {
         if (!(frameRate > 0)) throw new IllegalArgumentException("frame rate must be > 0, got " + frameRate);
         this.cfg = cfg;
         this.frameRate = frameRate;
         this.maxFrames = TrackerConfig.frames(cfg.searchSeconds(), frameRate);
-    }
-
-    @Override
-    public void onLost(LostVisitor visitor) {
-        lost.put(visitor.id(), visitor);
-    }
-
-    @Override
-    public void forget(int visitorId) {
-        lost.remove(visitorId);
-    }
-
-    @Override
-    public Collection<Integer> lostIds() {
-        return List.copyOf(lost.keySet());
     }
 
     /** Where the visitor should be at {@code frame}: centre x, centre y. */

@@ -72,11 +72,7 @@ public final class PaperTracker implements MultiObjectTracker {
 
     @Override
     public AssociationStep associate(int frame, List<Detection> detections, List<ColorHistogram> appearances) {
-        if (pending != null) throw new IllegalStateException("complete() was not called for frame " + pending.frame());
-        if (frame <= lastFrame) throw new IllegalArgumentException("frames must increase: " + frame + " after " + lastFrame);
-        if (appearances != null && appearances.size() != detections.size()) {
-            throw new IllegalArgumentException(appearances.size() + " appearances for " + detections.size() + " detections");
-        }
+        AssociationStep.checkInput(pending, lastFrame, frame, detections, appearances);
         List<Visitor> rows = new ArrayList<>(active.values());
         List<GreedyMatcher.Candidate> byHist = new ArrayList<>(), byIou = new ArrayList<>();
         for (int i = 0; i < rows.size(); i++) {

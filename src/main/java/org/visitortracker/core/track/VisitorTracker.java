@@ -108,11 +108,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
     @Override
     public AssociationStep associate(int frame, List<Detection> detections, List<ColorHistogram> appearances) {
-        if (pending != null) throw new IllegalStateException("complete() was not called for frame " + pending.frame());
-        if (frame <= lastFrame) throw new IllegalArgumentException("frames must increase: " + frame + " after " + lastFrame);
-        if (appearances != null && appearances.size() != detections.size()) {
-            throw new IllegalArgumentException(appearances.size() + " appearances for " + detections.size() + " detections");
-        }
+        AssociationStep.checkInput(pending, lastFrame, frame, detections, appearances);
         if (firstFrame == Integer.MIN_VALUE) firstFrame = frame;
         for (Track t : active) {
             while (t.predictedTo < frame) { t.kf.predict(); t.predictedTo++; }
