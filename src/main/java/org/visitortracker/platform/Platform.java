@@ -135,12 +135,15 @@ public final class Platform implements AutoCloseable {
         return started;
     }
 
-    /** JADE's RMA and a Sniffer already watching the tracker's agents (one name per argument: no ';' parsing). */
+    /** JADE's RMA and a Sniffer already watching the tracker's agents and every visitor agent. */
     public void startGui() {
         try {
             container.createNewAgent("rma", "jade.tools.rma.rma", new Object[0]).start();
-            Object[] sniffed = AGENTS.keySet().toArray(new Object[0]);
-            container.createNewAgent("sniffer", "jade.tools.sniffer.Sniffer", sniffed).start();
+            // The Sniffer reads its arguments as one "preload" description: agents separated by ';' (words after
+            // a name would be taken as performatives to show). Given in code, the ';' needs no escaping from
+            // JADE's command-line parser, which is what cannot carry it in -agents.
+            String preload = String.join(";", AGENTS.keySet()) + ";visitor-*";
+            container.createNewAgent("sniffer", "jade.tools.sniffer.Sniffer", new Object[] {preload}).start();
         } catch (StaleProxyException e) {
             throw new IllegalStateException("cannot start the JADE GUI: " + e.getMessage(), e);
         }
