@@ -31,9 +31,9 @@ import java.util.Properties;
  *
  * <pre>
  * # cache (the configured detector, or det.txt boxes with --detections) from the project root:
- * tools/run-java.sh org.visitortracker.core.track.AppearanceReplay cache data/vtest.avi /tmp/vtest.cache [DET_TXT]
+ * tools/run-java.sh org.visitortracker.core.track.AppearanceReplay cache data/vtest.avi out/vtest.cache [DET_TXT]
  * # replay (frame rate of the source given explicitly):
- * NO_BUILD=1 tools/run-java.sh -Dtracker.appearance-weight=1 org.visitortracker.core.track.AppearanceReplay replay /tmp/vtest.cache 7 /tmp/out.txt
+ * NO_BUILD=1 tools/run-java.sh -Dtracker.appearance-weight=1 org.visitortracker.core.track.AppearanceReplay replay out/vtest.cache 7 out/replay.txt
  * </pre>
  * The cache is text: a line {@code F frame count}, then per detection {@code x y w h score} and the
  * histogram bins (or {@code -} when there is none). Settings: ./agents.properties, then {@code -D}
