@@ -1,21 +1,15 @@
 package org.visitortracker.cli;
 
-import org.visitortracker.config.ConfigException;
 import org.visitortracker.config.Settings;
 import org.visitortracker.pipeline.ConfiguredPipeline;
 import org.visitortracker.pipeline.RunContext;
-import org.visitortracker.pipeline.RunSpec;
 import org.visitortracker.platform.Platform;
 import org.visitortracker.platform.PlatformConfig;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 
 /**
