@@ -139,15 +139,7 @@ public final class MotBenchmark {
     }
 
     public static void main(String[] args) {
-        System.setProperty("java.awt.headless", "true");
-        int code;
-        try {
-            code = run(Options.fromSystem());
-        } catch (IllegalArgumentException | UncheckedIOException e) {
-            System.err.println("benchmark: " + e.getMessage());
-            code = 2;
-        }
-        System.exit(code);
+        BenchmarkMain.exit("benchmark", () -> run(Options.fromSystem()));
     }
 
     /** Runs the whole benchmark; 0 when every run succeeded, 1 when one failed (the report says which). */

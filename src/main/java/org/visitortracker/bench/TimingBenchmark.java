@@ -139,26 +139,20 @@ public final class TimingBenchmark {
     }
 
     public static void main(String[] args) {
-        System.setProperty("java.awt.headless", "true");
-        int code;
-        try {
+        BenchmarkMain.exit("timing benchmark", () -> {
             Options o = Options.fromSystem();
             OpenCv.load();
             Platform.quietLogging(false);
             TimingBenchmark t = new TimingBenchmark(o, o.config() == null ? Settings.empty() : Settings.load(o.config()));
             if (args.length > 0 && args[0].equals(CHILD)) {
-                code = t.child(Integer.parseInt(args[1]), args[2], args[3].equals("-") ? null : Path.of(args[3]), Path.of(args[4]));
+                int code = t.child(Integer.parseInt(args[1]), args[2], args[3].equals("-") ? null : Path.of(args[3]), Path.of(args[4]));
                 System.out.flush();
                 System.err.flush();
                 // JADE's shutdown hooks can hang on a stopped platform; the result is written, so halt.
                 Runtime.getRuntime().halt(code);
             }
-            code = t.run();
-        } catch (IllegalArgumentException | UncheckedIOException e) {
-            System.err.println("timing benchmark: " + e.getMessage());
-            code = 2;
-        }
-        System.exit(code);
+            return t.run();
+        });
     }
 
     static final String CHILD = "--child";

@@ -44,4 +44,9 @@ public record AssociationStep(int frame, List<Detection> detections, List<ColorH
             throw new IllegalArgumentException(appearances.size() + " appearances for " + detections.size() + " detections");
         }
     }
+
+    /** The rule of {@link MultiObjectTracker#complete}: the step of the last {@code associate()}, once. */
+    static void checkCompletes(AssociationStep step, AssociationStep pending) {
+        if (step == null || step != pending) throw new IllegalStateException("complete() needs the step of the last associate()");
+    }
 }

@@ -116,7 +116,7 @@ public final class PaperTracker implements MultiObjectTracker {
 
     @Override
     public TrackerUpdate complete(AssociationStep step, List<Recovery> recoveries) {
-        if (step == null || step != pending) throw new IllegalStateException("complete() needs the step of the last associate()");
+        AssociationStep.checkCompletes(step, pending);
         pending = null;
         int frame = step.frame();
         List<Integer> born = new ArrayList<>(), lost = new ArrayList<>(), recovered = new ArrayList<>();

@@ -188,7 +188,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
     @Override
     public TrackerUpdate complete(AssociationStep step, List<Recovery> recoveries) {
-        if (step == null || step != pending) throw new IllegalStateException("complete() needs the step of the last associate()");
+        AssociationStep.checkCompletes(step, pending);
         pending = null;
         int frame = step.frame();
         List<Detection> dets = step.detections();
