@@ -19,6 +19,8 @@ public record TrackerConfig(
         double highScore,
         boolean lowScoreStage,
         double lowIouThreshold,
+        double lowScoreSizeNoise,
+        double trackScoreMargin,
         double appearanceWeight,
         double searchSeconds,
         double searchGate,
@@ -50,6 +52,8 @@ public record TrackerConfig(
         if (maxAge < 0 || maxAge > 1000) throw new ConfigException(PREFIX + "max-age", maxAge + " is out of range; allowed 0 to 1000");
         range("high-score", highScore, 0, 1);
         range("low-iou-threshold", lowIouThreshold, 0, 1);
+        range("low-score-size-noise", lowScoreSizeNoise, 1, 10);
+        range("track-score-margin", trackScoreMargin, 0, 1);
         range("appearance-weight", appearanceWeight, 0, 10);
         range("search-seconds", searchSeconds, 0, 3600);
         range("search-gate", searchGate, 0, 100);
@@ -88,7 +92,7 @@ public record TrackerConfig(
      */
     public TrackerConfig withHighScore(double score) {
         return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, maxAge,
-                score, lowScoreStage, lowIouThreshold, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
+                score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
                 kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds);
     }
@@ -109,6 +113,8 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "high-score", 0.9, 0, 1),
                 s.getBoolean(PREFIX + "low-score-stage", true),
                 s.getDouble(PREFIX + "low-iou-threshold", 0.3, 0, 1),
+                s.getDouble(PREFIX + "low-score-size-noise", 1.5, 1, 10),
+                s.getDouble(PREFIX + "track-score-margin", 0.1, 0, 1),
                 s.getDouble(PREFIX + "appearance-weight", 1.0, 0, 10),
                 s.getDouble(PREFIX + "search-seconds", 2, 0, 3600),
                 s.getDouble(PREFIX + "search-gate", 1.0, 0, 100),

@@ -39,6 +39,7 @@ public final class VisitorTracker implements MultiObjectTracker {
     private final TrackerConfig cfg;
     private final int maxLostFrames;
     private final int maxGap;
+    private final double minTrackScore;
     private final LostVisitorSearch search;
     private final List<Track> active = new ArrayList<>();
     private final Map<Integer, Track> lostTracks = new LinkedHashMap<>();
@@ -59,6 +60,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         this.maxLostFrames = TrackerConfig.frames(cfg.searchSeconds(), frameRate);
         this.maxGap = TrackerConfig.frames(cfg.interpolateMaxGapSeconds(), frameRate);
         this.search = search;
+        this.minTrackScore = cfg.highScore() - cfg.trackScoreMargin();
     }
 
     private final class Track {
@@ -71,6 +73,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         int predictedTo;
         BoundingBox lastBox;
         double score;
+        double scoreSum;
         ColorHistogram model;
         final ArrayDeque<TrackedObject> history = new ArrayDeque<>();
 
@@ -83,8 +86,9 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
 
         void observe(int frame, Detection d, ColorHistogram app, boolean filter) {
-            if (filter) kf.update(d.box());
+            if (filter) kf.update(d.box(), d.confidence() < cfg.highScore() ? cfg.lowScoreSizeNoise() : 1);
             hits++;
+            scoreSum += d.confidence();
             misses = 0;
             lastFrame = frame;
             lastBox = d.box();
@@ -95,6 +99,9 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
 
         boolean confirmed() { return id != 0; }
+
+        /** Mean score of the detections this track was matched to: its support, as in a track score. */
+        boolean supported() { return scoreSum / hits >= minTrackScore; }
 
         LostVisitor snapshot() {
             return new LostVisitor(id, lastBox, kf.vx(), kf.vy(), lastFrame, model, new ArrayList<>(history));
@@ -237,7 +244,7 @@ public final class VisitorTracker implements MultiObjectTracker {
             }
             t.observe(frame, dets.get(di), apps == null ? null : apps.get(di), true);
             matched.add(t.key);
-            if (!t.confirmed() && (t.hits >= cfg.minHits() || warmUp)) confirm(t, born);
+            if (!t.confirmed() && (t.hits >= cfg.minHits() || warmUp) && t.supported()) confirm(t, born);
         }
         for (Iterator<Track> it = active.iterator(); it.hasNext(); ) {
             Track t = it.next();
@@ -284,7 +291,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
         List<TrackedObject> tracked = new ArrayList<>();
         for (Track t : active) {
-            if (t.confirmed() && t.lastFrame == frame) tracked.add(new TrackedObject(frame, t.id, t.kf.box(), t.score));
+            if (t.confirmed() && t.lastFrame == frame && t.supported()) tracked.add(new TrackedObject(frame, t.id, t.kf.box(), t.score));
         }
         if (cfg.interpolate()) written.addAll(tracked);
         lastFrame = frame;

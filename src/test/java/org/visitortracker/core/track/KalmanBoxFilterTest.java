@@ -3,6 +3,7 @@ package org.visitortracker.core.track;
 import org.junit.jupiter.api.Test;
 import org.visitortracker.core.model.BoundingBox;
 
+import java.util.List;
 import java.util.Random;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -48,6 +49,23 @@ class KalmanBoxFilterTest {
             }
         }
         assertTrue(filtErr < 0.8 * rawErr, "filtered error " + filtErr + " vs raw " + rawErr);
+    }
+
+    @Test
+    void aLargerSizeNoiseMovesTheSizeLessButNotTheCentre() {
+        BoundingBox start = new BoundingBox(100, 50, 40, 100);
+        BoundingBox jump = new BoundingBox(110, 40, 50, 130);
+        KalmanBoxFilter trusted = filter(start), doubted = filter(start);
+        for (KalmanBoxFilter kf : List.of(trusted, doubted)) {
+            for (int f = 0; f < 10; f++) { kf.predict(); kf.update(start); }
+            kf.predict();
+        }
+        trusted.update(jump, 1);
+        doubted.update(jump, 3);
+        assertEquals(trusted.box().centerX(), doubted.box().centerX(), 1e-9);
+        assertEquals(trusted.box().centerY(), doubted.box().centerY(), 1e-9);
+        assertTrue(doubted.box().height() < trusted.box().height() - 5, doubted.box() + " vs " + trusted.box());
+        assertTrue(doubted.box().height() > 100);
     }
 
     @Test

@@ -51,6 +51,9 @@ class TrackerConfigTest {
         assertEquals("tracker.method", e.key());
         assertTrue(e.getMessage().contains("visitor, paper"), e.getMessage());
 
+        e = assertThrows(ConfigException.class, () -> TrackerConfig.from(Settings.of(Map.of("tracker.low-score-size-noise", "0.5"))));
+        assertEquals("tracker.low-score-size-noise", e.key());
+
         e = assertThrows(ConfigException.class, () -> TrackerConfig.from(Settings.of(Map.of("tracker.histogram-alpha", "0"))));
         assertEquals("tracker.histogram-alpha", e.key());
         assertTrue(e.getMessage().contains("above 0 up to 1"), e.getMessage());
@@ -61,7 +64,7 @@ class TrackerConfigTest {
         TrackerConfig d = TrackerConfig.defaults();
         ConfigException e = assertThrows(ConfigException.class, () -> new TrackerConfig(d.method(), d.similarityThreshold(),
                 d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.maxAge(), d.highScore(), d.lowScoreStage(),
-                d.lowIouThreshold(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
+                d.lowIouThreshold(), d.lowScoreSizeNoise(), d.trackScoreMargin(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
                 d.searchSizeRatio(), d.searchAppearanceWeight(), d.searchReentrySimilarity(), d.kalmanPositionNoise(), d.kalmanVelocityNoise(),
                 d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.kalmanHeightFactor(), d.interpolate(), d.interpolateMaxGapSeconds()));
         assertEquals("tracker.min-hits", e.key());

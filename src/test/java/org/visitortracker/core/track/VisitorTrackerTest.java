@@ -99,7 +99,7 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
 
     @Test
     void lowScoreDetectionsExtendTracksButNeverStartOne() {
-        VisitorTracker t = new VisitorTracker(TrackerConfig.defaults(), FPS);
+        VisitorTracker t = new VisitorTracker(cfg("tracker.track-score-margin", "1"), FPS);
         List<TrackedObject> out = new ArrayList<>();
         for (int f = 1; f <= 30; f++) {
             double score = f <= 10 ? 0.99 : 0.6;
@@ -111,6 +111,38 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
         assertEquals(Set.of(1), out.stream().filter(o -> o.frame() > 10).map(TrackedObject::visitorId).collect(java.util.stream.Collectors.toSet()));
         assertEquals(30, out.stream().filter(o -> o.visitorId() == 1).count());
         assertTrue(out.stream().noneMatch(o -> o.box().x() > 300));
+    }
+
+    @Test
+    void aTrackLivingOnLowerScoredBoxesStopsBeingWritten() {
+        // Mean support 0.99 for 10 frames, then boxes at 0.6: the mean falls below 0.9 - 0.1 after 9 more.
+        VisitorTracker t = new VisitorTracker(TrackerConfig.defaults(), FPS);
+        List<TrackedObject> out = new ArrayList<>();
+        for (int f = 1; f <= 30; f++) {
+            double score = f <= 10 ? 0.99 : 0.6;
+            out.addAll(t.update(f, List.of(new Detection(f, new BoundingBox(10 + 3 * f, 50, 40, 100), score)), null).tracked());
+        }
+        assertEquals(19, out.stream().mapToInt(TrackedObject::frame).max().orElseThrow());
+        assertEquals(19, out.size());
+    }
+
+    @Test
+    void aTrackOfMediocreBoxesIsNeverConfirmed() {
+        // Boxes at 0.9 start a track, but with 0.6 boxes in between its mean stays at 0.75 < 0.8.
+        TrackerUpdate last = null;
+        VisitorTracker t = new VisitorTracker(TrackerConfig.defaults(), FPS);
+        int born = 0;
+        for (int f = 1; f <= 40; f++) {
+            // A visitor seen from frame 1 is confirmed in the warm-up; the weak track starts at frame 10.
+            List<Detection> d = new ArrayList<>();
+            d.add(new Detection(f, new BoundingBox(10 + 3 * f, 50, 40, 100), 0.99));
+            if (f >= 10) d.add(new Detection(f, new BoundingBox(400, 300 + f, 40, 100), f % 2 == 0 ? 0.9 : 0.6));
+            last = t.update(f, d, null);
+            born += last.born().size();
+            assertTrue(last.tracked().stream().noneMatch(o -> o.box().x() > 300), "frame " + f);
+        }
+        assertEquals(1, born);
+        assertEquals(1, last.tracked().size());
     }
 
     @Test
