@@ -4,11 +4,13 @@ import jade.core.AID;
 import jade.core.Agent;
 import jade.core.behaviours.CyclicBehaviour;
 import jade.domain.DFService;
+import jade.domain.FIPAAgentManagement.FIPAManagementVocabulary;
 import jade.domain.FIPAAgentManagement.DFAgentDescription;
 import jade.domain.FIPAAgentManagement.ServiceDescription;
 import jade.domain.FIPAException;
 import jade.lang.acl.ACLMessage;
 import jade.lang.acl.MessageTemplate;
+import jade.proto.AchieveREInitiator;
 import jade.proto.SubscriptionInitiator;
 import org.visitortracker.pipeline.RunContext;
 
@@ -139,12 +141,25 @@ public abstract class VtAgent extends Agent {
         sd.setName(getLocalName());
         sd.addLanguages(Protocol.LANGUAGE);
         dfd.addServices(sd);
-        try {
-            // One round trip to the DF of our own container while the agent starts, before any behaviour runs.
-            DFService.register(this, dfd);
-        } catch (FIPAException e) {
-            throw new IllegalStateException(getLocalName() + ": DF registration failed: " + e.getMessage(), e);
-        }
+        ACLMessage request = DFService.createRequestMessage(this, getDefaultDF(), FIPAManagementVocabulary.REGISTER, dfd, null);
+        // FIPA-Request as a behaviour (JADE's DFService.register would block the agent thread for the round trip).
+        addBehaviour(new AchieveREInitiator(this, request) {
+            @Override
+            protected void handleRefuse(ACLMessage refuse) {
+                fail(new IllegalStateException(getLocalName() + ": the DF refused the registration: " + refuse.getContent()));
+            }
+
+            @Override
+            protected void handleFailure(ACLMessage failure) {
+                fail(new IllegalStateException(getLocalName() + ": DF registration failed: " + failure.getContent()));
+            }
+
+            @Override
+            @SuppressWarnings("rawtypes")
+            protected void handleAllResultNotifications(java.util.Vector notifications) {
+                if (notifications.isEmpty()) fail(new IllegalStateException(getLocalName() + ": the DF never answered the registration"));
+            }
+        });
     }
 
     private void subscribeToDirectory() {
