@@ -131,7 +131,10 @@ public class ControlAgent extends VtAgent {
 
     private void onAlarm(ACLMessage m) {
         alarms++;
-        publish(Protocol.ALARM, AclCodec.readJson(m, org.visitortracker.core.model.VisitorEvent.class));
+        var alarm = AclCodec.readJson(m, org.visitortracker.core.model.VisitorEvent.class);
+        // Stored here, not by the speed agent: control lives with the H2 store, the speed agent may not.
+        if (ctx.store() != null) ctx.store().addEvent(alarm);
+        publish(Protocol.ALARM, alarm);
     }
 
     @Override

@@ -40,7 +40,6 @@ public class SpeedAgent extends KinematicsAgent {
 
     private void raise(VisitorEvent alarm) {
         alarms++;
-        if (ctx.store() != null) ctx.store().addEvent(alarm);
         ACLMessage m = message(ACLMessage.INFORM, Protocol.ALARM, peer(Protocol.SVC_CONTROL));
         AclCodec.writeJson(m, alarm);
         deliver(m);

@@ -12,7 +12,11 @@ import org.visitortracker.pipeline.SingleThreadRunner;
 import org.visitortracker.platform.Platform;
 import org.visitortracker.platform.PlatformConfig;
 
+import org.visitortracker.store.VisitorStore;
+
 import java.nio.file.Files;
+import java.sql.Connection;
+import java.sql.DriverManager;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
@@ -36,10 +40,13 @@ class DistributedPlatformTest {
 
     Platform main, peripheral;
     Path dir;
+    long runId;
     Map<String, Map<String, Object>> roles;
 
     ConfiguredPipeline pipeline() {
-        return new ConfiguredPipeline(new RunSpec(VIDEO.toString(), null, null, null, FRAMES), Settings.load(Path.of("agents.properties")));
+        // A low speed limit, so that the remote speed agent raises alarms in 60 frames.
+        return new ConfiguredPipeline(new RunSpec(VIDEO.toString(), null, null, null, FRAMES),
+                Settings.load(Path.of("agents.properties")).with("analysis.speed-limit", "0.8"));
     }
 
     @BeforeAll
@@ -49,13 +56,18 @@ class DistributedPlatformTest {
         PlatformConfig cfg = PlatformConfig.from(Settings.empty());
         main = Platform.start(cfg.withPort(MAIN_PORT));
         peripheral = Platform.join(cfg.withPort(PERIPHERAL_PORT), "127.0.0.1", MAIN_PORT);
-        RunContext home = new RunContext(pipeline(), null, dir.resolve("distributed.txt"), null);
-        RunContext away = new RunContext(pipeline(), null, null, null);
-        away.completeWhenEnded(AWAY);
-        main.startTracker(home, HOME);
-        peripheral.startTracker(away, AWAY);
-        roles = home.done().get(5, TimeUnit.MINUTES);
-        away.done().get(1, TimeUnit.MINUTES);
+        ConfiguredPipeline homePipeline = pipeline();
+        try (VisitorStore store = VisitorStore.open(dir, VIDEO.toString(), homePipeline.sequenceName(), homePipeline.describe())) {
+            runId = store.runId();
+            RunContext home = new RunContext(homePipeline, store, dir.resolve("distributed.txt"), null);
+            RunContext away = new RunContext(pipeline(), null, null, null);
+            away.completeWhenEnded(AWAY);
+            main.startTracker(home, HOME);
+            peripheral.startTracker(away, AWAY);
+            roles = home.done().get(5, TimeUnit.MINUTES);
+            away.done().get(1, TimeUnit.MINUTES);
+            store.finishRun(true, FRAMES, null);
+        }
         SingleThreadRunner.run(new RunContext(pipeline(), null, dir.resolve("single.txt"), null));
     }
 
@@ -72,5 +84,14 @@ class DistributedPlatformTest {
         List<String> lines = Files.readAllLines(dir.resolve("distributed.txt"));
         assertFalse(lines.isEmpty());
         assertEquals(Files.readAllLines(dir.resolve("single.txt")), lines);
+    }
+
+    @Test
+    void alarmsOfTheRemoteSpeedAgentReachTheStore() throws Exception {
+        int raised = ((Number) roles.get(Protocol.SVC_SPEED).get("speed_alarms")).intValue();
+        assertTrue(raised > 0, "no speed alarm in " + FRAMES + " frames at 0.8 m/s");
+        try (Connection c = DriverManager.getConnection("jdbc:h2:file:" + dir.resolve("store"), "sa", "")) {
+            assertEquals(raised, AgentPipelineTest.count(c, "SELECT COUNT(*) FROM events WHERE type = 'SPEED_ALARM' AND run_id = " + runId));
+        }
     }
 }
