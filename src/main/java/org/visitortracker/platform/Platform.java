@@ -55,13 +55,28 @@ public final class Platform implements AutoCloseable {
         this.container = container;
     }
 
+    /**
+     * JADE's loggers: its classes log under "jade", its system agents under their own names (the AMS's
+     * exit hook warns "JVM is terminating" as "ams"). Held strongly, because java.util.logging keeps loggers
+     * only weakly and a collected logger loses its level.
+     */
+    private static final List<Logger> JADE_LOGGERS = List.of(Logger.getLogger("jade"), Logger.getLogger("ams"), Logger.getLogger("df"));
+
+    private static boolean isJade(String logger) {
+        return logger != null && (logger.startsWith("jade") || logger.equals("ams") || logger.equals("df"));
+    }
+
     /** JADE's java.util.logging floods the terminal at INFO; keep it to warnings unless asked. */
     public static void quietLogging(boolean verbose) {
         Level level = verbose ? Level.INFO : Level.WARNING;
         Logger root = Logger.getLogger("");
         root.setLevel(level);
-        for (var h : root.getHandlers()) h.setLevel(level);
-        Logger.getLogger("jade").setLevel(verbose ? Level.INFO : Level.SEVERE);
+        for (var h : root.getHandlers()) {
+            h.setLevel(level);
+            // The JVM's logging hook resets every level at exit, racing JADE's exit hook; a handler's filter stays.
+            h.setFilter(verbose ? null : r -> !isJade(r.getLoggerName()) || r.getLevel().intValue() >= Level.SEVERE.intValue());
+        }
+        for (Logger l : JADE_LOGGERS) l.setLevel(verbose ? Level.INFO : Level.SEVERE);
     }
 
     public static Platform start(PlatformConfig cfg) {
