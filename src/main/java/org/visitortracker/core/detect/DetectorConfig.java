@@ -36,6 +36,7 @@ import org.visitortracker.config.Settings;
  * @param minFill           ground-plane: boxes with less foreground than this fraction are dropped
  * @param headProminence    ground-plane: how far (in person heights) a head must rise above the silhouette
  *                          between it and the next head to count as a separate person
+ * @param opencvThreads     threads of OpenCV's own pool, process-wide (1: every call in its caller's thread)
  */
 public record DetectorConfig(
         Method method,
@@ -64,7 +65,8 @@ public record DetectorConfig(
         double coverage,
         double blobWeight,
         double minFill,
-        double headProminence) {
+        double headProminence,
+        int opencvThreads) {
 
     public enum Method { CONTOUR, GROUND_PLANE, FUSION }
 
@@ -99,6 +101,7 @@ public record DetectorConfig(
         check("blob.minFill", minFill, 0, 1);
         check("fusion.blobWeight", blobWeight, 0, 1);
         check("size.headProminence", headProminence, 0, 1);
+        check("opencvThreads", opencvThreads, 0, 256);
     }
 
     private static void check(String key, double v, double min, double max) {
@@ -137,12 +140,13 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "fusion.coverage", 0.5, 0, 1),
                 s.getDouble(PREFIX + "fusion.blobWeight", 0.5, 0, 1),
                 s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1),
-                s.getDouble(PREFIX + "size.headProminence", 1.0, 0, 1));
+                s.getDouble(PREFIX + "size.headProminence", 1.0, 0, 1),
+                s.getInt(PREFIX + "opencvThreads", 1, 0, 256));
     }
 
     public DetectorConfig withMethod(Method m) {
         return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, bootstrapFrames, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, blobWeight, minFill, headProminence);
+                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, blobWeight, minFill, headProminence, opencvThreads);
     }
 }

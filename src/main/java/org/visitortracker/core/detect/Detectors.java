@@ -1,6 +1,8 @@
 package org.visitortracker.core.detect;
 
+import org.opencv.core.Core;
 import org.opencv.core.Mat;
+import org.visitortracker.cv.OpenCv;
 import org.visitortracker.core.geometry.Calibration;
 import org.visitortracker.core.model.BoundingBox;
 import org.visitortracker.core.model.Detection;
@@ -25,6 +27,10 @@ public final class Detectors {
             throw new IllegalArgumentException("detector.method=" + cfg.method().name().toLowerCase(Locale.ROOT).replace('_', '-')
                     + " needs a ground-plane calibration (geometry.calibration); use detector.method=contour without one");
         }
+        // Process-wide. With its own pool, OpenCV's parallel HOG scan gave the same frames different scores
+        // on a busy machine (measured); the agents are the parallelism.
+        OpenCv.load();
+        Core.setNumThreads(cfg.opencvThreads());
         return switch (cfg.method()) {
             case CONTOUR -> {
                 ContourDetector c = new ContourDetector(cfg);
