@@ -1,10 +1,6 @@
 package org.visitortracker.core.histogram;
 
-import org.opencv.core.Core;
-import org.opencv.core.CvType;
 import org.opencv.core.Mat;
-import org.opencv.core.MatOfFloat;
-import org.opencv.core.MatOfInt;
 import org.opencv.core.Rect;
 import org.opencv.imgproc.Imgproc;
 import org.visitortracker.core.model.BoundingBox;
@@ -21,6 +17,12 @@ import java.util.List;
  * value is left out so that a visitor walking from sun into shade keeps their colours), normalised to sum 1.
  * Correlation is scale invariant, so the normalisation only makes histograms of boxes of different sizes
  * blendable. Bins are hue-major, then saturation, matching {@link ColorHistogram}.
+ * <p>Departure from the paper ({@code histogram.parts}, default 2): a body-part descriptor, the torso's and the
+ * legs' histograms concatenated, each summing to 1/2, as the part-based colour descriptors of person
+ * re-identification (SDALF, Farenzena et al., CVPR 2010), here with a fixed split at body proportions
+ * instead of SDALF's symmetry axes and with the head left out. Someone in a dark coat and light trousers
+ * then differs from someone in a light coat and dark trousers, whom one whole-box histogram cannot tell
+ * apart. With {@code parts = 1} it is the paper's whole-box histogram.
  */
 public final class HistogramExtractor implements AutoCloseable {
     static {
@@ -28,15 +30,11 @@ public final class HistogramExtractor implements AutoCloseable {
     }
 
     private final HistogramConfig cfg;
-    private final Mat hsv = new Mat(), hist = new Mat();
-    private final MatOfInt channels = new MatOfInt(0, 1);
-    private final MatOfInt sizes;
-    private final MatOfFloat ranges = new MatOfFloat(0f, 180f, 0f, 256f);
+    private final Mat hsv = new Mat();
 
     public HistogramExtractor(HistogramConfig cfg) {
         OpenCv.load();
         this.cfg = cfg;
-        this.sizes = new MatOfInt(cfg.hueBins(), cfg.saturationBins());
     }
 
     /** One histogram per detection (null where the box has no pixels in the frame); converts the frame once. */
@@ -85,24 +83,78 @@ public final class HistogramExtractor implements AutoCloseable {
         return new Rect(x0, y0, x1 - x0, y1 - y0);
     }
 
-    /** Normalised H-S histogram of an HSV image, counting only mask pixels when enough of them are set. */
+    /**
+     * Normalised histogram of an HSV image: per part (the whole box, or torso and legs) hue x saturation
+     * bins; each part sums to 1 / parts. A part counts only
+     * its mask pixels when at least {@code minMaskFraction} of it is foreground, else all its pixels.
+     * Bin edges are calcHist's (floor(v * bins / range), clamped), so with one part this is OpenCV's
+     * H-S histogram of the tutorial.
+     */
     ColorHistogram histogram(Mat hsvImage, Mat mask) {
-        Mat useMask = new Mat();
-        if (cfg.useMask() && mask != null && !mask.empty()
-                && Core.countNonZero(mask) >= cfg.minMaskFraction() * mask.rows() * mask.cols() && Core.countNonZero(mask) > 0) {
-            useMask = mask;
+        int rows = hsvImage.rows(), cols = hsvImage.cols();
+        byte[] px = new byte[rows * cols * 3];
+        copy(hsvImage, px, 3);
+        byte[] m = null;
+        if (cfg.useMask() && mask != null && !mask.empty()) {
+            m = new byte[rows * cols];
+            copy(mask, m, 1);
         }
-        Imgproc.calcHist(List.of(hsvImage), channels, useMask, hist, sizes, ranges, false);
-        Core.normalize(hist, hist, 1, 0, Core.NORM_L1);
-        Mat flat = hist.reshape(1, 1);
-        float[] bins = new float[cfg.hueBins() * cfg.saturationBins()];
-        if (flat.type() != CvType.CV_32F) flat.convertTo(flat, CvType.CV_32F);
-        flat.get(0, 0, bins);
+        int per = cfg.binsPerPart();
+        float[] bins = new float[cfg.parts() * per];
+        int[][] bands = cfg.parts() == 1 ? new int[][] {{0, rows}}
+                : new int[][] {{band(cfg.headFraction(), rows), band(cfg.legsFrom(), rows)}, {band(cfg.legsFrom(), rows), rows}};
+        for (int p = 0; p < bands.length; p++) {
+            int r0 = bands[p][0], r1 = Math.max(bands[p][1], r0 + 1);
+            if (r1 > rows) { r0 = Math.max(0, rows - 1); r1 = rows; }
+            int fg = 0;
+            if (m != null) for (int i = r0 * cols; i < r1 * cols; i++) if (m[i] != 0) fg++;
+            boolean masked = m != null && fg > 0 && fg >= cfg.minMaskFraction() * (r1 - r0) * cols;
+            double[] count = new double[per];
+            double total = 0;
+            for (int i = r0 * cols; i < r1 * cols; i++) {
+                if (masked && m[i] == 0) continue;
+                int h = px[3 * i] & 0xff, s = px[3 * i + 1] & 0xff;
+                count[HUE[cfg.hueBins()][h] * cfg.saturationBins() + SATURATION[cfg.saturationBins()][s]]++;
+                total++;
+            }
+            if (total == 0) continue;
+            double scale = 1.0 / (total * bands.length);
+            for (int b = 0; b < per; b++) bins[p * per + b] = (float) (count[b] * scale);
+        }
         return new ColorHistogram(bins);
+    }
+
+    private static int band(double fraction, int rows) {
+        return (int) Math.round(fraction * rows);
+    }
+
+    private static void copy(Mat m, byte[] out, int channels) {
+        if (m.isContinuous()) {
+            m.get(0, 0, out);
+            return;
+        }
+        byte[] row = new byte[m.cols() * channels];
+        for (int r = 0; r < m.rows(); r++) {
+            m.get(r, 0, row);
+            System.arraycopy(row, 0, out, r * row.length, row.length);
+        }
+    }
+
+    /** calcHist's uniform 8-bit bin lookup, floor(v * bins / (high - low)) clamped: [bins][v]. */
+    private static final int[][] HUE = lookup(180), SATURATION = lookup(256);
+
+    private static int[][] lookup(int range) {
+        int[][] t = new int[Math.min(range, 256) + 1][];
+        for (int n = 1; n < t.length; n++) {
+            t[n] = new int[256];
+            double a = n / (double) range;
+            for (int v = 0; v < 256; v++) t[n][v] = Math.max(0, Math.min(n - 1, (int) Math.floor(v * a)));
+        }
+        return t;
     }
 
     @Override
     public void close() {
-        hsv.release(); hist.release(); channels.release(); sizes.release(); ranges.release();
+        hsv.release();
     }
 }

@@ -47,6 +47,25 @@ public record ColorHistogram(float[] bins) {
         return Math.abs(denom2) > 2.220446049250313e-16 ? num / Math.sqrt(denom2) : 1.0;
     }
 
+    /**
+     * Bhattacharyya coefficient sum(sqrt(H1 H2)) / sqrt(sum H1 sum H2), in [0, 1], 1 = identical
+     * (Bhattacharyya 1943). OpenCV's HISTCMP_BHATTACHARYYA is the distance sqrt(1 - this). For a
+     * histogram of several parts, each summing to the same share, it is the mean of the parts' coefficients.
+     * Returns 0 when either histogram is empty.
+     */
+    public double bhattacharyya(ColorHistogram other) {
+        float[] a = bins, b = other.bins;
+        if (a.length != b.length) {
+            throw new IllegalArgumentException("histograms differ in size: " + a.length + " vs " + b.length);
+        }
+        double sa = 0, sb = 0, s = 0;
+        for (int i = 0; i < a.length; i++) {
+            sa += a[i]; sb += b[i];
+            s += Math.sqrt((double) a[i] * b[i]);
+        }
+        return sa > 0 && sb > 0 ? Math.min(1.0, s / Math.sqrt(sa * sb)) : 0;
+    }
+
     /** Exponential blend used to keep a visitor's model current: (1-alpha)*this + alpha*other. */
     public ColorHistogram blend(ColorHistogram other, double alpha) {
         float[] out = new float[bins.length];

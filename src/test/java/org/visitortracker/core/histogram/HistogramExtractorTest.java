@@ -31,7 +31,8 @@ class HistogramExtractorTest {
         OpenCv.load();
     }
 
-    private static final HistogramConfig NO_SHRINK = HistogramConfig.from(Settings.of(Map.of("histogram.shrink", "0")));
+    /** The paper's whole-box histogram, no shrink: comparable with OpenCV's calcHist of the same pixels. */
+    private static final HistogramConfig NO_SHRINK = HistogramConfig.from(Settings.of(Map.of("histogram.shrink", "0", "histogram.parts", "1")));
 
     private static Mat randomImage(int seed) {
         Core.setRNGSeed(seed);
@@ -101,9 +102,72 @@ class HistogramExtractorTest {
         try (HistogramExtractor ex = new HistogramExtractor(cfg)) {
             ColorHistogram h = ex.extract(randomImage(3), new BoundingBox(0, 0, 80, 120), null);
             assertNotNull(h);
-            assertEquals(240, h.size());
+            assertEquals(2 * 240, h.size(), "torso and legs");
         }
+        assertEquals("histogram.parts", assertThrows(ConfigException.class,
+                () -> HistogramConfig.from(Settings.of(Map.of("histogram.parts", "3")))).key());
+        assertEquals("histogram.legsFrom", assertThrows(ConfigException.class,
+                () -> HistogramConfig.from(Settings.of(Map.of("histogram.headFraction", "0.3", "histogram.legsFrom", "0.25")))).key());
         ConfigException e = assertThrows(ConfigException.class, () -> HistogramConfig.from(Settings.of(Map.of("histogram.hueBins", "0"))));
         assertEquals("histogram.hueBins", e.key());
+    }
+
+    /** A person 40 x 100 px: torso (rows 15-49) in one BGR colour, legs (rows 50-99) in another, head grey. */
+    private static Mat person(Scalar torso, Scalar legs) {
+        Mat m = new Mat(100, 40, CvType.CV_8UC3, new Scalar(128, 128, 128));
+        Imgproc.rectangle(m, new Point(0, 15), new Point(39, 49), torso, -1);
+        Imgproc.rectangle(m, new Point(0, 50), new Point(39, 99), legs, -1);
+        return m;
+    }
+
+    @Test
+    void torsoAndLegsTellApartWhatOneHistogramCannot() {
+        Scalar red = new Scalar(20, 20, 220), blue = new Scalar(220, 40, 20);
+        // same colours, swapped between torso and legs; torso and legs the same share of the box
+        Mat a = person(red, blue), b = new Mat(100, 40, CvType.CV_8UC3, new Scalar(128, 128, 128));
+        Imgproc.rectangle(b, new Point(0, 15), new Point(39, 49), blue, -1);
+        Imgproc.rectangle(b, new Point(0, 50), new Point(39, 84), red, -1);
+        Imgproc.rectangle(b, new Point(0, 85), new Point(39, 99), blue, -1);
+        BoundingBox all = new BoundingBox(0, 0, 40, 100);
+        HistogramConfig parts = HistogramConfig.from(Settings.of(Map.of("histogram.shrink", "0")));
+        assertEquals(2, parts.parts(), "default");
+        try (HistogramExtractor whole = new HistogramExtractor(NO_SHRINK); HistogramExtractor split = new HistogramExtractor(parts)) {
+            ColorHistogram wa = whole.extract(a, all, null), wb = whole.extract(b, all, null);
+            ColorHistogram pa = split.extract(a, all, null), pb = split.extract(b, all, null);
+            assertTrue(wa.bhattacharyya(wb) > 0.95, "one histogram sees the same colours: " + wa.bhattacharyya(wb));
+            assertTrue(pa.bhattacharyya(pb) < 0.75, "torso and legs differ: " + pa.bhattacharyya(pb));
+            assertEquals(512, pa.size());
+            double torso = 0, legs = 0;
+            for (int i = 0; i < 256; i++) { torso += pa.bin(i); legs += pa.bin(256 + i); }
+            assertEquals(0.5, torso, 1e-5);
+            assertEquals(0.5, legs, 1e-5);
+            // the head's grey is left out: the torso part is red alone, so it equals a red-only histogram
+            ColorHistogram redOnly = whole.extract(new Mat(10, 10, CvType.CV_8UC3, red), new BoundingBox(0, 0, 10, 10), null);
+            for (int i = 0; i < 256; i++) assertEquals(redOnly.bin(i) / 2, pa.bin(i), 1e-6);
+        }
+    }
+
+    /** calcHist's counts over H, S, 16 x 16 bins, not normalised. */
+    private static Mat countHist(Mat bgr) {
+        Mat hsv = new Mat(), hist = new Mat();
+        Imgproc.cvtColor(bgr, hsv, Imgproc.COLOR_BGR2HSV);
+        Imgproc.calcHist(List.of(hsv), new MatOfInt(0, 1), new Mat(), hist, new MatOfInt(16, 16), new MatOfFloat(0f, 180f, 0f, 256f), false);
+        return hist;
+    }
+
+    @Test
+    void bhattacharyyaMatchesOpenCv() {
+        try (HistogramExtractor ex = new HistogramExtractor(NO_SHRINK)) {
+            for (int seed = 1; seed <= 5; seed++) {
+                Mat a = randomImage(seed), b = randomImage(seed + 50);
+                Imgproc.rectangle(a, new Point(0, 0), new Point(40, 70), new Scalar(10 * seed, 190, 40), -1);
+                BoundingBox all = new BoundingBox(0, 0, 80, 120);
+                double d = Imgproc.compareHist(countHist(a), countHist(b), Imgproc.HISTCMP_BHATTACHARYYA);
+                // OpenCV's distance is sqrt(1 - coefficient), on any scale of the histograms (not a min-max shift)
+                assertEquals(1 - d * d, ex.extract(a, all, null).bhattacharyya(ex.extract(b, all, null)), 1e-5, "seed " + seed);
+            }
+            ColorHistogram h = ex.extract(randomImage(9), new BoundingBox(0, 0, 80, 120), null);
+            assertEquals(1.0, h.bhattacharyya(h), 1e-9);
+        }
     }
 }
