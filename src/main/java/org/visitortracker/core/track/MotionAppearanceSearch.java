@@ -49,9 +49,11 @@ public final class MotionAppearanceSearch extends LostVisitorStore {
         double[] c = expectedCentre(v, frame);
         double radius = h * (cfg.searchGate() + cfg.searchGateGrowth() * dt / frameRate);
         double d = Math.hypot(box.centerX() - c[0], box.centerY() - c[1]);
-        double sim = appearance != null && v.model() != null ? appearance.correlation(v.model()) : Double.NaN;
+        double sim = appearance != null && v.model() != null ? cfg.similarity(appearance, v.model()) : Double.NaN;
         double appearanceCost = Double.isNaN(sim) ? 0 : cfg.searchAppearanceWeight() * (1 - sim);
-        if (d <= radius) return d / radius + appearanceCost;
+        // Inside the motion gate a candidate must still look like the visitor: the longer the gap, the more
+        // people the widening gate holds, and motion alone cannot tell them apart.
+        if (d <= radius) return !Double.isNaN(sim) && sim < cfg.searchMinSimilarity() ? Double.NaN : d / radius + appearanceCost;
         // Outside the motion gate (came back elsewhere, turned round while out of sight): only a
         // nearly identical histogram brings the visitor back, ranked after every motion-consistent
         // candidate. Not the paper's 0.8: on PETS09-S2L1 14 % of pairs of different people correlate

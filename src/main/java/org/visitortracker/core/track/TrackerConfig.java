@@ -2,6 +2,7 @@ package org.visitortracker.core.track;
 
 import org.visitortracker.config.ConfigException;
 import org.visitortracker.config.Settings;
+import org.visitortracker.core.model.ColorHistogram;
 
 /**
  * Settings of the tracking core, keys {@code tracker.*} (documented in agents.properties).
@@ -32,9 +33,19 @@ public record TrackerConfig(
         double kalmanAspectNoise,
         double kalmanHeightFactor,
         boolean interpolate,
-        double interpolateMaxGapSeconds) {
+        double interpolateMaxGapSeconds,
+        AppearanceMeasure appearanceMeasure,
+        double searchMinSimilarity) {
 
     public enum Method { VISITOR, PAPER }
+
+    /**
+     * How {@link VisitorTracker} compares two histograms (stage-1 cost, search cost, re-entry
+     * threshold): OpenCV's HISTCMP_CORREL (the paper's eq. 1), or the Bhattacharyya coefficient
+     * (Bhattacharyya 1943; the measure of colour-based trackers, Comaniciu et al. 2003, Perez et al. 2002,
+     * and of SDALF). {@link PaperTracker} always uses the paper's correlation.
+     */
+    public enum AppearanceMeasure { CORRELATION, BHATTACHARYYA }
 
     public static final String PREFIX = "tracker.";
 
@@ -73,6 +84,13 @@ public record TrackerConfig(
             throw new ConfigException(PREFIX + "kalman-height-factor", kalmanHeightFactor + " is out of range; allowed above 0 up to 10");
         }
         range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
+        range("search-min-similarity", searchMinSimilarity, -1, 1);
+        if (appearanceMeasure == null) throw new ConfigException(PREFIX + "appearance-measure", "must be correlation or bhattacharyya");
+    }
+
+    /** Similarity of two histograms by {@link #appearanceMeasure()}: 1 = identical. */
+    public double similarity(ColorHistogram a, ColorHistogram b) {
+        return appearanceMeasure == AppearanceMeasure.BHATTACHARYYA ? a.bhattacharyya(b) : a.correlation(b);
     }
 
     private static void range(String key, double v, double min, double max) {
@@ -90,7 +108,8 @@ public record TrackerConfig(
         return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, maxAge,
                 score, lowScoreStage, lowIouThreshold, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
-                kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds);
+                kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
+                appearanceMeasure, searchMinSimilarity);
     }
 
     public static TrackerConfig defaults() {
@@ -115,14 +134,16 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "search-gate-growth", 0.1, 0, 100),
                 s.getDouble(PREFIX + "search-size-ratio", 1.5, 1, 10),
                 s.getDouble(PREFIX + "search-appearance-weight", 1.0, 0, 10),
-                s.getDouble(PREFIX + "search-reentry-similarity", 0.95, -1, 1),
+                s.getDouble(PREFIX + "search-reentry-similarity", 0.9, -1, 1),
                 s.getDouble(PREFIX + "kalman-position-noise", 0.025, 0, 10),
                 s.getDouble(PREFIX + "kalman-velocity-noise", 1.0 / 160, 0, 10),
                 s.getDouble(PREFIX + "kalman-measurement-noise", 0.0375, 0, 10),
                 s.getDouble(PREFIX + "kalman-aspect-noise", 0.02, 0, 10),
                 s.getDouble(PREFIX + "kalman-height-factor", 0.3, 0, 10),
                 s.getBoolean(PREFIX + "interpolate", false),
-                s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600));
+                s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600),
+                s.getEnum(PREFIX + "appearance-measure", AppearanceMeasure.BHATTACHARYYA),
+                s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1));
     }
 
     /** A duration in frames at {@code frameRate}, at least 0. */

@@ -132,7 +132,7 @@ public final class VisitorTracker implements MultiObjectTracker {
                 if (iou < cfg.iouThreshold() || iou <= 0) { c1[i][j] = Double.NaN; continue; }
                 double c = 1 - iou;
                 ColorHistogram a = appearances == null ? null : appearances.get(d);
-                if (a != null && t.model != null) c += cfg.appearanceWeight() * (1 - a.correlation(t.model));
+                if (a != null && t.model != null) c += cfg.appearanceWeight() * (1 - cfg.similarity(a, t.model));
                 c1[i][j] = c;
             }
         }

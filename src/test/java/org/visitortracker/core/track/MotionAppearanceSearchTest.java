@@ -1,0 +1,58 @@
+package org.visitortracker.core.track;
+
+import org.junit.jupiter.api.Test;
+import org.visitortracker.config.Settings;
+import org.visitortracker.core.model.BoundingBox;
+import org.visitortracker.core.model.ColorHistogram;
+
+import java.util.List;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+class MotionAppearanceSearchTest {
+    private static final double FPS = 10;
+
+    private static TrackerConfig cfg(String... kv) {
+        Settings s = Settings.empty();
+        for (int i = 0; i < kv.length; i += 2) s = s.with(kv[i], kv[i + 1]);
+        return TrackerConfig.from(s);
+    }
+
+    /** Mass split between two bins: a and 1 - a. */
+    private static ColorHistogram twoBins(int i, int j, float a) {
+        float[] b = new float[16];
+        b[i] = a;
+        b[j] = 1 - a;
+        return new ColorHistogram(b);
+    }
+
+    private static LostVisitor lost(ColorHistogram model) {
+        return new LostVisitor(7, new BoundingBox(100, 100, 40, 100), 2, 0, 10, model, List.of());
+    }
+
+    @Test
+    void aCandidateInsideTheMotionGateMustStillLookLikeTheVisitor() {
+        ColorHistogram visitor = twoBins(0, 1, 0.7f), similar = twoBins(0, 1, 0.6f), other = twoBins(2, 3, 0.7f);
+        BoundingBox expected = new BoundingBox(110, 100, 40, 100); // 5 frames on at 2 px a frame
+        MotionAppearanceSearch gated = new MotionAppearanceSearch(cfg(), FPS);
+        assertEquals(TrackerConfig.AppearanceMeasure.BHATTACHARYYA, cfg().appearanceMeasure());
+        assertTrue(similar.bhattacharyya(visitor) >= cfg().searchMinSimilarity());
+        assertTrue(other.bhattacharyya(visitor) < cfg().searchMinSimilarity());
+        assertFalse(Double.isNaN(gated.cost(lost(visitor), 15, expected, similar)));
+        assertTrue(Double.isNaN(gated.cost(lost(visitor), 15, expected, other)), "someone else at the expected place");
+        assertFalse(Double.isNaN(gated.cost(lost(visitor), 15, expected, null)), "no histogram: motion alone decides");
+        assertFalse(Double.isNaN(gated.cost(lost(null), 15, expected, other)), "no model: motion alone decides");
+
+        MotionAppearanceSearch open = new MotionAppearanceSearch(cfg("tracker.search-min-similarity", "-1"), FPS);
+        assertFalse(Double.isNaN(open.cost(lost(visitor), 15, expected, other)), "-1 switches the gate off");
+    }
+
+    @Test
+    void theMeasureIsConfigurable() {
+        ColorHistogram a = twoBins(0, 1, 0.7f), b = twoBins(0, 1, 0.6f);
+        assertEquals(a.bhattacharyya(b), cfg().similarity(a, b), 1e-12);
+        assertEquals(a.correlation(b), cfg("tracker.appearance-measure", "correlation").similarity(a, b), 1e-12);
+    }
+}
