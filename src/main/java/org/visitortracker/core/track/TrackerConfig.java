@@ -35,7 +35,8 @@ public record TrackerConfig(
         boolean interpolate,
         double interpolateMaxGapSeconds,
         AppearanceMeasure appearanceMeasure,
-        double searchMinSimilarity) {
+        double searchMinSimilarity,
+        boolean searchYoungTracks) {
 
     public enum Method { VISITOR, PAPER }
 
@@ -109,7 +110,7 @@ public record TrackerConfig(
                 score, lowScoreStage, lowIouThreshold, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
                 kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
-                appearanceMeasure, searchMinSimilarity);
+                appearanceMeasure, searchMinSimilarity, searchYoungTracks);
     }
 
     public static TrackerConfig defaults() {
@@ -143,7 +144,8 @@ public record TrackerConfig(
                 s.getBoolean(PREFIX + "interpolate", false),
                 s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600),
                 s.getEnum(PREFIX + "appearance-measure", AppearanceMeasure.BHATTACHARYYA),
-                s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1));
+                s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1),
+                s.getBoolean(PREFIX + "search-young-tracks", true));
     }
 
     /** A duration in frames at {@code frameRate}, at least 0. */

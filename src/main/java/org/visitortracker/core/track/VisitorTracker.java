@@ -28,6 +28,8 @@ import java.util.Set;
  *   <li>Confirmation after {@code min-hits} hits (tentative tracks die at their first miss); confirmed
  *       tracks coast {@code max-age} frames on the filter's prediction, then are lost: handed to the
  *       {@link LostVisitorSearch} for {@code search-seconds}, after which they depart.</li>
+ *   <li>With histograms, the search may also give a lost visitor a track confirmed while the visitor was
+ *       still coasting (see {@code young}); the visitor takes the track over and the young id departs.</li>
  *   <li>A visitor id is given at confirmation, so ids are 1, 2, 3... without gaps.</li>
  * </ul>
  * As SORT, the first {@code min-hits} frames of the stream confirm at once, and only tracks updated in the
@@ -68,6 +70,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         int hits;
         int misses;
         int lastFrame;
+        final int startFrame;
         int predictedTo;
         BoundingBox lastBox;
         double score;
@@ -76,6 +79,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
         Track(int frame, Detection d, ColorHistogram app) {
             key = nextKey++;
+            startFrame = frame;
             kf = new KalmanBoxFilter(d.box(), cfg.kalmanPositionNoise(), cfg.kalmanVelocityNoise(),
                     cfg.kalmanMeasurementNoise(), cfg.kalmanAspectNoise(), cfg.kalmanHeightFactor());
             predictedTo = frame;
@@ -169,7 +173,10 @@ public final class VisitorTracker implements MultiObjectTracker {
         Map<Integer, Track> byKey = new HashMap<>();
         for (Track t : active) byKey.put(t.key, t);
         Set<Integer> tentativeDets = new HashSet<>();
-        for (AssociationStep.Match m : matches) if (!byKey.get(m.trackKey()).confirmed()) tentativeDets.add(m.detectionIndex());
+        for (AssociationStep.Match m : matches) {
+            Track t = byKey.get(m.trackKey());
+            if (!t.confirmed() || young(t, frame, appearances)) tentativeDets.add(m.detectionIndex());
+        }
         List<AssociationStep.UnmatchedDetection> unmatched = new ArrayList<>();
         for (int d = 0; d < detections.size(); d++) {
             boolean free = !matchedDets.contains(d) && detections.get(d).confidence() >= cfg.highScore();
@@ -226,13 +233,14 @@ public final class VisitorTracker implements MultiObjectTracker {
             int di = m.detectionIndex();
             usedDets.add(di);
             Track visitor = claimed.get(di);
-            if (visitor != null && !t.confirmed()) {
-                // The recovered visitor takes over the unconfirmed track's filter: it has the current velocity.
+            if (visitor != null && (!t.confirmed() || young(t, frame, apps) && t.startFrame > visitor.lastFrame)) {
+                // The recovered visitor takes over the unconfirmed (or young) track's filter: it has the current velocity.
                 visitor.kf = t.kf;
                 visitor.kf.update(dets.get(di).box());
                 visitor.predictedTo = frame;
                 visitor.observe(frame, dets.get(di), apps == null ? null : apps.get(di), false);
                 absorbed.add(t.key);
+                if (t.confirmed()) departed.add(t.id); // the young visitor was the recovered one
                 continue;
             }
             t.observe(frame, dets.get(di), apps == null ? null : apps.get(di), true);
@@ -241,6 +249,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
         for (Iterator<Track> it = active.iterator(); it.hasNext(); ) {
             Track t = it.next();
+            if (absorbed.contains(t.key)) { it.remove(); continue; }
             if (matched.contains(t.key) || claimedIds.contains(t.id) && t.confirmed()) continue;
             if (!t.confirmed()) {
                 it.remove();
@@ -289,6 +298,19 @@ public final class VisitorTracker implements MultiObjectTracker {
         if (cfg.interpolate()) written.addAll(tracked);
         lastFrame = frame;
         return new TrackerUpdate(frame, tracked, born, lost, recovered, departed);
+    }
+
+    /**
+     * A confirmed track young enough to have been started while a visitor it continues was still coasting
+     * (a visitor is lost only after {@code max-age} missed frames, a new track is confirmed after
+     * {@code min-hits}: someone who turns round or whose box jumps gets a new id before the old one is
+     * searched for). The search may give such a track's detection back to a lost visitor, who then takes
+     * the track over; the young id departs. Only with histograms: taking over a confirmed visitor needs
+     * appearance evidence (the search's appearance gate), motion alone does not suffice.
+     */
+    private boolean young(Track t, int frame, List<ColorHistogram> appearances) {
+        return cfg.searchYoungTracks() && appearances != null && t.confirmed()
+                && frame - t.startFrame <= cfg.maxAge() + cfg.minHits();
     }
 
     private void confirm(Track t, List<Integer> born) {

@@ -78,6 +78,34 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
     }
 
     @Test
+    void aLostVisitorTakesOverTheYoungTrackStartedWhileItCoasted() {
+        // Walks right, turns round at frame 31: the prediction runs on to the right, so the IoU gate breaks
+        // and the detections start a new track, confirmed before the visitor is declared lost.
+        SyntheticScene s = new SyntheticScene(8, 80)
+                .walk(1, 6, 100, 100, 12, 0, 1, 30)
+                .walk(1, 6, 448, 100, -12, 0, 31, 60)
+                .build(0.95);
+        TrackerConfig on = TrackerConfig.defaults();
+        assertTrue(on.searchYoungTracks());
+        List<TrackerUpdate> ups = new ArrayList<>();
+        List<TrackedObject> rows = s.run(create(on, newSearch(on)), true, ups);
+        Set<Integer> late = new java.util.HashSet<>();
+        for (TrackedObject o : rows) if (o.frame() >= 40) late.add(o.visitorId());
+        assertEquals(Set.of(1), late, "the visitor who turned round keeps id 1");
+        assertTrue(ups.stream().anyMatch(u -> u.departed().contains(2)), "the young id departs when taken over");
+        assertTrue(ups.stream().anyMatch(u -> u.recovered().contains(1)));
+
+        TrackerConfig off = cfg("tracker.search-young-tracks", "false");
+        Set<Integer> lateOff = new java.util.HashSet<>();
+        for (TrackedObject o : s.run(create(off, newSearch(off)), true, null)) if (o.frame() >= 40) lateOff.add(o.visitorId());
+        assertEquals(Set.of(2), lateOff, "without the take-over the turn gives a new visitor");
+        // without histograms nothing is taken over: motion alone is not evidence enough
+        Set<Integer> lateNoHist = new java.util.HashSet<>();
+        for (TrackedObject o : s.run(create(on, newSearch(on)), false, null)) if (o.frame() >= 40) lateNoHist.add(o.visitorId());
+        assertEquals(Set.of(2), lateNoHist);
+    }
+
+    @Test
     void departsAfterTheSearchWindow() {
         SyntheticScene s = new SyntheticScene(6, 200).walk(1, 1, 20, 20, 3, 0, 1, 20).build(0.95);
         List<TrackerUpdate> ups = new ArrayList<>();
