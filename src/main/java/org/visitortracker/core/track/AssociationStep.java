@@ -30,8 +30,22 @@ public record AssociationStep(int frame, List<Detection> detections, List<ColorH
     /** An active track matched to a detection. {@code trackKey} is internal to the tracker. */
     public record Match(int trackKey, int detectionIndex, double cost) {}
 
-    /** A detection no active track took, with its appearance (null when unknown). */
-    public record UnmatchedDetection(int index, Detection detection, ColorHistogram appearance) {}
+    /**
+     * A detection left for the search: one no active track took, or one that only continues an unconfirmed
+     * track, or one that continues a young confirmed track ({@code youngTrackStart} = the frame that track
+     * started, else null): such a track may be taken over only by a visitor last seen before it started.
+     * {@code appearance} is null when unknown.
+     */
+    public record UnmatchedDetection(int index, Detection detection, ColorHistogram appearance, Integer youngTrackStart) {
+        public UnmatchedDetection(int index, Detection detection, ColorHistogram appearance) {
+            this(index, detection, appearance, null);
+        }
+
+        /** Whether lost visitor {@code v} may be given this detection (not a young track older than its loss). */
+        public boolean open(LostVisitor v) {
+            return youngTrackStart == null || youngTrackStart > v.lastFrame();
+        }
+    }
 
     /**
      * The input rules of {@link MultiObjectTracker#associate}: one frame at a time, frames increasing,

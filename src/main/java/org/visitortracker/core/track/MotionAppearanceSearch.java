@@ -72,7 +72,7 @@ public final class MotionAppearanceSearch extends LostVisitorStore {
         for (int i = 0; i < rows.size(); i++) {
             for (int j = 0; j < unmatched.size(); j++) {
                 AssociationStep.UnmatchedDetection u = unmatched.get(j);
-                cost[i][j] = cost(rows.get(i), frame, u.detection().box(), u.appearance());
+                cost[i][j] = u.open(rows.get(i)) ? cost(rows.get(i), frame, u.detection().box(), u.appearance()) : Double.NaN;
             }
         }
         for (GatedAssignment.Pair p : GatedAssignment.solve(cost)) {

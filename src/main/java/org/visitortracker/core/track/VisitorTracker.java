@@ -173,16 +173,18 @@ public final class VisitorTracker implements MultiObjectTracker {
         Map<Integer, Track> byKey = new HashMap<>();
         for (Track t : active) byKey.put(t.key, t);
         Set<Integer> tentativeDets = new HashSet<>();
+        Map<Integer, Integer> youngStart = new HashMap<>();
         for (AssociationStep.Match m : matches) {
             Track t = byKey.get(m.trackKey());
-            if (!t.confirmed() || young(t, frame, appearances)) tentativeDets.add(m.detectionIndex());
+            if (!t.confirmed()) tentativeDets.add(m.detectionIndex());
+            else if (young(t, frame, appearances)) youngStart.put(m.detectionIndex(), t.startFrame);
         }
         List<AssociationStep.UnmatchedDetection> unmatched = new ArrayList<>();
         for (int d = 0; d < detections.size(); d++) {
             boolean free = !matchedDets.contains(d) && detections.get(d).confidence() >= cfg.highScore();
-            if (free || tentativeDets.contains(d)) {
+            if (free || tentativeDets.contains(d) || youngStart.containsKey(d)) {
                 unmatched.add(new AssociationStep.UnmatchedDetection(d, detections.get(d),
-                        appearances == null ? null : appearances.get(d)));
+                        appearances == null ? null : appearances.get(d), youngStart.get(d)));
             }
         }
         List<LostVisitor> newlyLost = new ArrayList<>();
@@ -205,14 +207,14 @@ public final class VisitorTracker implements MultiObjectTracker {
 
         Map<Integer, Track> byKey = new HashMap<>();
         for (Track t : active) byKey.put(t.key, t);
-        Set<Integer> open = new HashSet<>();
-        for (AssociationStep.UnmatchedDetection u : step.unmatched()) open.add(u.index());
+        Map<Integer, AssociationStep.UnmatchedDetection> open = new HashMap<>();
+        for (AssociationStep.UnmatchedDetection u : step.unmatched()) open.put(u.index(), u);
         Map<Integer, Track> claimed = new LinkedHashMap<>();
         Set<Integer> claimedIds = new HashSet<>();
         Set<Integer> newlyLostIds = new HashSet<>();
         for (LostVisitor v : step.newlyLost()) newlyLostIds.add(v.id());
         for (Recovery r : recoveries) {
-            if (!open.contains(r.detectionIndex())) {
+            if (!open.containsKey(r.detectionIndex())) {
                 throw new IllegalArgumentException("recovery of " + r.visitorId() + " names detection "
                         + r.detectionIndex() + ", which is not an unmatched detection of frame " + frame);
             }
@@ -221,7 +223,10 @@ public final class VisitorTracker implements MultiObjectTracker {
                 for (Track a : active) if (a.id == r.visitorId()) t = a;
             }
             // A search running in another agent may answer for a visitor that meanwhile departed: ignore it.
-            if (t == null || claimed.containsKey(r.detectionIndex()) || !claimedIds.add(t.id)) continue;
+            // A young track may be taken over only by a visitor last seen before it started (the search's rule).
+            Integer youngSince = open.get(r.detectionIndex()).youngTrackStart();
+            if (t == null || youngSince != null && youngSince <= t.lastFrame) continue;
+            if (claimed.containsKey(r.detectionIndex()) || !claimedIds.add(t.id)) continue;
             claimed.put(r.detectionIndex(), t);
         }
 
@@ -233,7 +238,7 @@ public final class VisitorTracker implements MultiObjectTracker {
             int di = m.detectionIndex();
             usedDets.add(di);
             Track visitor = claimed.get(di);
-            if (visitor != null && (!t.confirmed() || young(t, frame, apps) && t.startFrame > visitor.lastFrame)) {
+            if (visitor != null) {
                 // The recovered visitor takes over the unconfirmed (or young) track's filter: it has the current velocity.
                 visitor.kf = t.kf;
                 visitor.kf.update(dets.get(di).box());

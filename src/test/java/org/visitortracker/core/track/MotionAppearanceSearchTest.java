@@ -55,4 +55,22 @@ class MotionAppearanceSearchTest {
         assertEquals(a.bhattacharyya(b), cfg().similarity(a, b), 1e-12);
         assertEquals(a.correlation(b), cfg("tracker.appearance-measure", "correlation").similarity(a, b), 1e-12);
     }
+
+    @Test
+    void aYoungTrackGoesOnlyToAVisitorLostBeforeItStarted() {
+        ColorHistogram visitor = twoBins(0, 1, 0.7f);
+        BoundingBox expected = new BoundingBox(110, 100, 40, 100);
+        org.visitortracker.core.model.Detection d = new org.visitortracker.core.model.Detection(15, expected, 0.95);
+        // lost() was last seen at frame 10
+        for (int start : new int[] {9, 10, 11}) {
+            MotionAppearanceSearch search = new MotionAppearanceSearch(cfg(), FPS);
+            search.onLost(lost(visitor));
+            List<Recovery> r = search.search(15, List.of(new AssociationStep.UnmatchedDetection(0, d, visitor, start)));
+            assertEquals(start > 10 ? 1 : 0, r.size(), "young track started at " + start);
+        }
+        MotionAppearanceSearch search = new MotionAppearanceSearch(cfg(), FPS);
+        search.onLost(lost(visitor));
+        assertEquals(1, search.search(15, List.of(new AssociationStep.UnmatchedDetection(0, d, visitor))).size(),
+                "a free detection has no start constraint");
+    }
 }
