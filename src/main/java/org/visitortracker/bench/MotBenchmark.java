@@ -182,7 +182,7 @@ public final class MotBenchmark {
                 + "histograms and the paper's IoU fallback decides every match (not the paper's setting, a baseline)");
         configs.put("visitor-video", "Our tracker (`tracker.method=visitor`) from the frames, `detector.method=" + baseDetector + "`");
         configs.put("paper-video", "The paper's pipeline from the frames: `tracker.method=paper`, `detector.method=contour` (MOG2 + contours), "
-                + "`tracker.similarity-threshold=" + baseThreshold + "`");
+                + "`histogram.parts=1` (one histogram of the whole box), `tracker.similarity-threshold=" + baseThreshold + "`");
 
         Path out = options.out();
         List<Planned> plan = new ArrayList<>();
@@ -281,7 +281,9 @@ public final class MotBenchmark {
     }
 
     private static Map<String, String> paperVideo(String threshold) {
-        return Map.of("tracker.method", "paper", "detector.method", "contour", "tracker.similarity-threshold", threshold);
+        // the paper's whole-box histogram, not our torso-and-legs default
+        return Map.of("tracker.method", "paper", "detector.method", "contour", "tracker.similarity-threshold", threshold,
+                "histogram.parts", "1");
     }
 
     private static double threshold(Planned p) {

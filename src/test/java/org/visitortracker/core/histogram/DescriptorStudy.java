@@ -30,9 +30,9 @@ import java.util.Map;
  * (appearance, not occlusion), once per named {@code histogram.*} setting. Then over all pairs of such
  * samples at least one second apart: same person vs different people, HISTCMP_CORREL.
  * Each measure is printed: HISTCMP_CORREL, then the Bhattacharyya coefficient ("BC").
- * Prints AUC (probability that a same-person pair correlates higher than a different-person pair),
- * the share of pairs at or above 0.8 (the paper's threshold), and the share of same-person pairs above
- * the correlation that only 1 % / 5 % of different-person pairs reach (what a re-entry threshold can
+ * Prints AUC (probability that a same-person pair is more similar than a different-person pair),
+ * the share of pairs above 0.8 (the paper's threshold) and above 0.5, and the share of same-person pairs above
+ * the similarity that only 1 % / 5 % of different-person pairs reach (what a re-entry threshold can
  * recover at that impostor rate).
  *
  * <pre>
@@ -102,7 +102,7 @@ public final class DescriptorStudy {
         }
         int minGap = (int) Math.round(fps);
         System.out.printf(Locale.ROOT, "%n%d samples, pairs at least %d frames apart%n", samples.size(), minGap);
-        System.out.printf(Locale.ROOT, "%-18s %5s %6s %9s %9s %10s %10s%n", "variant", "bins", "AUC", "same>=0.8", "diff>=0.8", "TPR@FPR1%", "TPR@FPR5%");
+        System.out.printf(Locale.ROOT, "%-18s %5s %6s %9s %9s %9s %9s %10s %10s%n", "variant", "bins", "AUC", "same>0.8", "diff>0.8", "same>0.5", "diff>0.5", "TPR@FPR1%", "TPR@FPR5%");
         for (boolean bc : new boolean[] {false, true}) {
         int v = 0;
         for (Map.Entry<String, HistogramConfig> e : variants.entrySet()) {
@@ -117,8 +117,8 @@ public final class DescriptorStudy {
             }
             double[] s = same.stream().mapToDouble(Double::doubleValue).sorted().toArray();
             double[] d = diff.stream().mapToDouble(Double::doubleValue).sorted().toArray();
-            System.out.printf(Locale.ROOT, "%-18s %5d %6.3f %9.3f %9.3f %10.3f %10.3f%n", (bc ? "BC " : "") + e.getKey(),
-                    e.getValue().parts() * e.getValue().binsPerPart(), auc(s, d), above(s, 0.8), above(d, 0.8),
+            System.out.printf(Locale.ROOT, "%-18s %5d %6.3f %9.3f %9.3f %9.3f %9.3f %10.3f %10.3f%n", (bc ? "BC " : "") + e.getKey(),
+                    e.getValue().parts() * e.getValue().binsPerPart(), auc(s, d), above(s, 0.8), above(d, 0.8), above(s, 0.5), above(d, 0.5),
                     above(s, d[(int) (0.99 * (d.length - 1))]), above(s, d[(int) (0.95 * (d.length - 1))]));
             System.out.printf(Locale.ROOT, "%-18s same-person quantiles 5/10/50 %%: %.3f %.3f %.3f; different-person 50/90/99/99.9 %%: %.3f %.3f %.3f %.3f%n", "",
                     q(s, 0.05), q(s, 0.10), q(s, 0.5), q(d, 0.5), q(d, 0.9), q(d, 0.99), q(d, 0.999));
@@ -138,7 +138,7 @@ public final class DescriptorStudy {
         return w > 0 && h > 0 ? w * h : 0;
     }
 
-    /** Share of sorted values strictly above t (at or above for the 0.8 column: ties do not matter there). */
+    /** Share of sorted values strictly above t. */
     private static double above(double[] sorted, double t) {
         int i = Arrays.binarySearch(sorted, t);
         if (i < 0) i = -i - 1;
