@@ -98,7 +98,7 @@ public class ControlAgent extends VtAgent {
             if (r != null) r.run();
             return;
         }
-        visitorsTotal += u.born().size();
+        visitorsTotal += u.born().size() - u.merged().size();
         present += u.born().size() - u.departed().size();
         manageVisitorAgents(u);
         inFlight.removeFirst();

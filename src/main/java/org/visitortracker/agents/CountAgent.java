@@ -47,7 +47,7 @@ public class CountAgent extends VtAgent {
         VisitorCounter.Count c = counter.update(u.frame(), u.born(), u.departed());
         if (ctx.store() != null) {
             for (int id : u.born()) ctx.store().addEvent(new VisitorEvent(EventType.ARRIVAL, id, u.frame(), c.present(), "arrived"));
-            for (int id : u.departed()) ctx.store().addEvent(new VisitorEvent(EventType.DEPARTURE, id, u.frame(), c.present(), "departed"));
+            for (int id : u.departed()) ctx.store().addEvent(VisitorEvent.departure(id, u.frame(), c.present(), u.merged().get(id)));
         }
         if (c.present() != lastPublished) {
             lastPublished = c.present();

@@ -32,6 +32,7 @@ public class HistogramAgent extends VtAgent {
     private final List<Integer> toForget = new ArrayList<>();
     private boolean busy;
     private int born;
+    private int merged;
     private int lost;
     private int recovered;
 
@@ -105,6 +106,7 @@ public class HistogramAgent extends VtAgent {
         offload(() -> tracker.complete(p.step(), recoveries), u -> {
             recovered += u.recovered().size();
             born += u.born().size();
+            merged += u.merged().size();
             toForget.addAll(u.departed());
             register(p.step(), u);
             ACLMessage r = reply(p.request(), ACLMessage.INFORM);
@@ -130,6 +132,7 @@ public class HistogramAgent extends VtAgent {
 
     @Override
     protected Map<String, Object> statistics() {
-        return Map.of("visitors_total", born, "lost", lost, "recovered", recovered);
+        // Distinct visitors: an id merged into the visitor it turned out to be was not another person.
+        return Map.of("visitors_total", born - merged, "visitors_merged", merged, "lost", lost, "recovered", recovered);
     }
 }

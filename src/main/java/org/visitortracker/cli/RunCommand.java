@@ -105,9 +105,11 @@ public final class RunCommand implements java.util.concurrent.Callable<Integer> 
             store.finishRun(code == 0, RunSummary.intOf(roles, "vt-motion-detection", "frames"), message);
             writeJson(outDir.resolve("summary.json"), summary);
             if (code == 0) {
-                err.printf(Locale.ROOT, "%s: %d frames in %.1f s (%.1f fps, %s), %d visitors registered, at most %d present, %d speed alarms; results %s%n",
+                int merged = (Integer) summary.get("visitors_merged");
+                err.printf(Locale.ROOT, "%s: %d frames in %.1f s (%.1f fps, %s), %d visitors registered%s, at most %d present, %d speed alarms; results %s%n",
                         pipeline.sequenceName(), summary.get("frames"), seconds, summary.get("fps"), mode,
-                        summary.get("visitors_total"), summary.get("visitors_present_max"), summary.get("speed_alarms"), results);
+                        summary.get("visitors_total"), merged > 0 ? " (" + merged + " more ids merged into them)" : "",
+                        summary.get("visitors_present_max"), summary.get("speed_alarms"), results);
             } else {
                 err.println("visitor-tracker: run failed: " + message);
             }

@@ -18,6 +18,7 @@ final class RunSummary {
         s.put("seconds", round(seconds));
         s.put("fps", seconds > 0 ? round(frames / seconds) : 0);
         s.put("visitors_total", intOf(roles, "vt-histogram", "visitors_total"));
+        s.put("visitors_merged", intOf(roles, "vt-histogram", "visitors_merged"));
         s.put("visitors_present_max", intOf(roles, "vt-count", "visitors_present_max"));
         s.put("speed_alarms", intOf(roles, "vt-speed", "speed_alarms"));
         s.put("lost", intOf(roles, "vt-histogram", "lost"));

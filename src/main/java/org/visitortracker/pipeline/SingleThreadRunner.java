@@ -45,7 +45,7 @@ public final class SingleThreadRunner {
         BehaviourPredictor predictor = f.newPredictor();
         VisitorCounter counter = new VisitorCounter();
         List<TrackedObject> results = new ArrayList<>();
-        int frames = 0, alarms = 0, lost = 0, recovered = 0, born = 0, reconnects = 0;
+        int frames = 0, alarms = 0, lost = 0, recovered = 0, born = 0, merged = 0, reconnects = 0;
         long predictions = 0, pathPoints = 0;
         int max = f.maxFrames();
         try (Stages.FrameReader reader = f.openFrames(); Stages.MotionStage motion = f.newMotionStage();
@@ -64,6 +64,7 @@ public final class SingleThreadRunner {
                 TrackerUpdate u = tracker.update(k, dets, hists);
                 frames++;
                 born += u.born().size();
+                merged += u.merged().size();
                 lost += u.lost().size();
                 recovered += u.recovered().size();
                 results.addAll(u.tracked());
@@ -72,7 +73,7 @@ public final class SingleThreadRunner {
                     for (int id : u.born()) store.upsertVisitor(id, k, k, firstHistogram(dets, hists, u, id));
                     for (int id : u.departed()) store.upsertVisitor(id, k, k, null);
                     for (int id : u.born()) store.addEvent(new VisitorEvent(EventType.ARRIVAL, id, k, c.present(), "arrived"));
-                    for (int id : u.departed()) store.addEvent(new VisitorEvent(EventType.DEPARTURE, id, k, c.present(), "departed"));
+                    for (int id : u.departed()) store.addEvent(VisitorEvent.departure(id, k, c.present(), u.merged().get(id)));
                     for (int id : u.lost()) store.addEvent(new VisitorEvent(EventType.LOST, id, k, Double.NaN, "lost; handed to search"));
                     for (int id : u.recovered()) store.addEvent(new VisitorEvent(EventType.RECOVERED, id, k, Double.NaN, "found again by search"));
                 }
@@ -98,7 +99,7 @@ public final class SingleThreadRunner {
                     direction.forget(id);
                     predictor.forget(id);
                 }
-                ctx.progress(new RunContext.Progress(k, counter.present(), born));
+                ctx.progress(new RunContext.Progress(k, counter.present(), born - merged));
             }
             results.addAll(tracker.finish());
             if (reader != null) reconnects = reader.reconnects();
@@ -109,7 +110,7 @@ public final class SingleThreadRunner {
         Map<String, Map<String, Object>> stats = new LinkedHashMap<>();
         stats.put("vt-motion-detection", Map.of("frames", frames, "reconnects", reconnects));
         stats.put("vt-control", Map.of("frames", frames, "speed_alarms", alarms, "visitor_agents_created", 0));
-        stats.put("vt-histogram", Map.of("visitors_total", born, "lost", lost, "recovered", recovered));
+        stats.put("vt-histogram", Map.of("visitors_total", born - merged, "visitors_merged", merged, "lost", lost, "recovered", recovered));
         stats.put("vt-count", Map.of("visitors_present_max", counter.maxPresent(), "frame_of_max", counter.frameOfMax(),
                 "arrivals", counter.arrivals(), "departures", counter.departures(), "present_at_end", counter.present()));
         stats.put("vt-speed", Map.of("speed_alarms", alarms));

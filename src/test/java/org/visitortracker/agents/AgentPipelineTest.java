@@ -90,12 +90,14 @@ class AgentPipelineTest {
     @Test
     void everyRoleReportedAndTheCountAddsUp() {
         assertEquals(ControlAgent.ROLES, roles.keySet());
+        // ids: every id given, including those merged into the visitor they turned out to be
         int registered = ((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_total")).intValue();
+        int ids = registered + ((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_merged")).intValue();
         Map<String, Object> count = roles.get(Protocol.SVC_COUNT);
         assertTrue(registered >= 5 && registered < 100, "visitors registered in 150 frames of PETS09: " + registered);
-        assertEquals(registered, ((Number) count.get("arrivals")).intValue());
+        assertEquals(ids, ((Number) count.get("arrivals")).intValue());
         int present = ((Number) count.get("present_at_end")).intValue();
-        assertEquals(registered - ((Number) count.get("departures")).intValue(), present);
+        assertEquals(ids - ((Number) count.get("departures")).intValue(), present);
         assertTrue(((Number) count.get("visitors_present_max")).intValue() >= present);
         assertEquals(0, ((Number) roles.get(Protocol.SVC_TRACKING).get("unjoined_frames")).intValue());
     }
@@ -103,7 +105,8 @@ class AgentPipelineTest {
     @Test
     void storeHoldsVisitorsPathsEventsPredictionsAndTheRun() throws Exception {
         List<MotRow> rows = MotFile.read(dir.resolve("agents.txt"));
-        int registered = ((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_total")).intValue();
+        int registered = ((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_total")).intValue()
+                + ((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_merged")).intValue(); // every id given
         try (Connection c = DriverManager.getConnection("jdbc:h2:file:" + dir.resolve("store"), "sa", "")) {
             assertEquals(registered, count(c, "SELECT COUNT(*) FROM visitors WHERE run_id = " + runId));
             assertEquals(registered, count(c, "SELECT COUNT(*) FROM visitors WHERE histogram IS NOT NULL AND run_id = " + runId),
@@ -112,6 +115,8 @@ class AgentPipelineTest {
             assertEquals(rows.size(), count(c, "SELECT COUNT(*) FROM path_points WHERE ground_x IS NOT NULL AND depth IS NOT NULL AND run_id = " + runId),
                     "PETS09 is calibrated: every path point has a ground position and a depth");
             assertEquals(registered, count(c, "SELECT COUNT(*) FROM events WHERE type = 'ARRIVAL' AND run_id = " + runId));
+            assertEquals(((Number) roles.get(Protocol.SVC_HISTOGRAM).get("visitors_merged")).intValue(),
+                    count(c, "SELECT COUNT(*) FROM events WHERE type = 'DEPARTURE' AND detail LIKE 'merged into visitor %' AND run_id = " + runId));
             assertTrue(count(c, "SELECT COUNT(*) FROM events WHERE type = 'SPEED_ALARM' AND run_id = " + runId) > 0);
             assertTrue(count(c, "SELECT COUNT(*) FROM predictions WHERE run_id = " + runId) > 0);
             try (ResultSet rs = c.createStatement().executeQuery("SELECT status FROM runs WHERE id = " + runId)) {

@@ -209,6 +209,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         int frame = step.frame();
         List<Detection> dets = step.detections();
         List<ColorHistogram> apps = step.appearances();
+        Map<Integer, Integer> merged = new LinkedHashMap<>();
         List<Integer> born = new ArrayList<>(), lost = new ArrayList<>(), recovered = new ArrayList<>(), departed = new ArrayList<>();
         boolean warmUp = frame < firstFrame + cfg.minHits();
 
@@ -252,7 +253,10 @@ public final class VisitorTracker implements MultiObjectTracker {
                 visitor.predictedTo = frame;
                 visitor.observe(frame, dets.get(di), apps == null ? null : apps.get(di), false);
                 absorbed.add(t.key);
-                if (t.confirmed()) departed.add(t.id); // the young visitor was the recovered one
+                if (t.confirmed()) { // the young visitor was the recovered one
+                    departed.add(t.id);
+                    merged.put(t.id, visitor.id);
+                }
                 continue;
             }
             t.observe(frame, dets.get(di), apps == null ? null : apps.get(di), true);
@@ -309,7 +313,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
         if (cfg.interpolate()) written.addAll(tracked);
         lastFrame = frame;
-        return new TrackerUpdate(frame, tracked, born, lost, recovered, departed);
+        return new TrackerUpdate(frame, tracked, born, lost, recovered, departed, merged);
     }
 
     /**

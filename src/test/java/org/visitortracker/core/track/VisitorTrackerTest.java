@@ -92,7 +92,8 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
         Set<Integer> late = new java.util.HashSet<>();
         for (TrackedObject o : rows) if (o.frame() >= 40) late.add(o.visitorId());
         assertEquals(Set.of(1), late, "the visitor who turned round keeps id 1");
-        assertTrue(ups.stream().anyMatch(u -> u.departed().contains(2)), "the young id departs when taken over");
+        assertTrue(ups.stream().anyMatch(u -> u.departed().contains(2) && u.merged().equals(Map.of(2, 1))),
+                "the young id departs when taken over, merged into visitor 1");
         assertTrue(ups.stream().anyMatch(u -> u.recovered().contains(1)));
 
         TrackerConfig off = cfg("tracker.search-young-tracks", "false");
