@@ -50,9 +50,11 @@ public final class Platform implements AutoCloseable {
     }
 
     private final AgentContainer container;
+    private final boolean main;
 
-    private Platform(AgentContainer container) {
+    private Platform(AgentContainer container, boolean main) {
         this.container = container;
+        this.main = main;
     }
 
     /**
@@ -97,7 +99,7 @@ public final class Platform implements AutoCloseable {
             throw new IllegalStateException("JADE main container did not start on " + cfg.host() + ":" + cfg.port()
                     + " (port in use? set platform.port)");
         }
-        return new Platform(c);
+        return new Platform(c, true);
     }
 
     public AgentContainer container() {
@@ -123,7 +125,7 @@ public final class Platform implements AutoCloseable {
         if (c == null) {
             throw new IllegalStateException("cannot join the JADE main container at " + mainHost + ":" + mainPort);
         }
-        return new Platform(c);
+        return new Platform(c, false);
     }
 
     /** Starts every role agent with the run context. */
@@ -164,12 +166,24 @@ public final class Platform implements AutoCloseable {
         }
     }
 
+    /**
+     * Stops this container; for a main container, the whole platform. Killing only the main container left
+     * its AMS and DF threads alive (non-daemon) in the JVM, one pair per platform, until a later start hung;
+     * the platform controller's kill ends them too (measured: none left after three platforms).
+     */
     @Override
     public void close() {
         try {
-            container.kill();
+            if (main) container.getPlatformController().kill();
+            else container.kill();
         } catch (StaleProxyException ignored) {
             // already gone
+        } catch (jade.wrapper.ControllerException e) {
+            try {
+                container.kill();
+            } catch (StaleProxyException ignored) {
+                // already gone
+            }
         }
     }
 }
