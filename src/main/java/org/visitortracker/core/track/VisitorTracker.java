@@ -30,6 +30,10 @@ import java.util.Set;
  *       {@link LostVisitorSearch} for {@code search-seconds}, after which they depart.</li>
  *   <li>With histograms, the search may also give a lost visitor a track confirmed while the visitor was
  *       still coasting (see {@code young}); the visitor takes the track over and the young id departs.</li>
+ *   <li>Track support: a track is confirmed, and written, only while the mean score of its detections is at
+ *       least {@code high-score - track-score-margin} (tracks living on lower-scored boxes are mostly false);
+ *       a lower-scored box updates the filter's size with {@code low-score-size-noise} times the noise, as
+ *       such boxes are measured to be worse in size far more than in position (docs/tracker.md).</li>
  *   <li>A visitor id is given at confirmation, so ids are 1, 2, 3... without gaps.</li>
  * </ul>
  * As SORT, the first {@code min-hits} frames of the stream confirm at once, and only tracks updated in the
