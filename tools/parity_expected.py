@@ -14,9 +14,12 @@ Usage (from the repository root):
   python3 tools/parity_expected.py --mot-root ../shared/mot15/train \
       --results src/test/resources/parity/motmetrics --out src/test/resources/parity/motmetrics/expected.json
 
-Every <SEQ>.txt in --results is scored against <mot-root>/<SEQ>/gt/gt.txt.
+Every <SEQ>.txt in --results is scored against <mot-root>/<SEQ>/gt/gt.txt. Instead of --mot-root,
+--sequences DIR takes our own flat test sequences (<SEQ>.gt.txt and <SEQ>.seqinfo.ini, see
+src/test/resources/parity/*/sequences) and lays them out as a MOT root in a temporary folder.
 """
 import argparse
+import atexit
 import configparser
 import json
 import os
@@ -112,12 +115,28 @@ def run_trackeval(mot_root, results_dir, seqs):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def sequences_as_mot_root(flat):
+    root = tempfile.mkdtemp(prefix='parity-root-')
+    atexit.register(shutil.rmtree, root, True)
+    for f in os.listdir(flat):
+        for suffix, target in (('.gt.txt', os.path.join('gt', 'gt.txt')), ('.seqinfo.ini', 'seqinfo.ini')):
+            if f.endswith(suffix):
+                dest = os.path.join(root, f[:-len(suffix)], target)
+                os.makedirs(os.path.dirname(dest), exist_ok=True)
+                shutil.copy(os.path.join(flat, f), dest)
+    return root
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--mot-root', required=True)
+    where = ap.add_mutually_exclusive_group(required=True)
+    where.add_argument('--mot-root')
+    where.add_argument('--sequences')
     ap.add_argument('--results', required=True)
     ap.add_argument('--out', required=True)
     a = ap.parse_args()
+    if a.sequences:
+        a.mot_root = sequences_as_mot_root(a.sequences)
     seqs = sorted(f[:-4] for f in os.listdir(a.results)
                   if f.endswith('.txt') and os.path.isfile(os.path.join(a.mot_root, f[:-4], 'gt', 'gt.txt')))
     if not seqs:

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.visitortracker.metrics.MotMetrics;
+import org.visitortracker.testing.SyntheticSequences;
 import picocli.CommandLine;
 
 import java.io.IOException;
@@ -37,9 +38,14 @@ class ScoreCommandTest {
         return Path.of(getClass().getResource("/parity/edge/expected.json").toURI()).getParent().resolve(sub);
     }
 
+    /** The edge-case sequences as a MOT root in the temporary folder. */
+    private Path edgeRoot() throws Exception {
+        return SyntheticSequences.motRoot(edge("sequences"), tmp.resolve("edge-root"));
+    }
+
     @Test
     void jsonForOneFilePairHasExactlyTheDocumentedKeys() throws Exception {
-        int rc = run("--gt", edge("root/FramesOutsideGt/gt/gt.txt").toString(),
+        int rc = run("--gt", edge("sequences/FramesOutsideGt.gt.txt").toString(),
                 "--results", edge("results/FramesOutsideGt.txt").toString(), "--json");
         assertEquals(0, rc, err.toString());
         JsonNode j = new ObjectMapper().readTree(out.toString());
@@ -54,7 +60,7 @@ class ScoreCommandTest {
 
     @Test
     void jsonForAFolderHasOneObjectPerSequenceAndOverall() throws Exception {
-        int rc = run("--mot-root", edge("root").toString(), "--results-dir", edge("results").toString(), "--json");
+        int rc = run("--mot-root", edgeRoot().toString(), "--results-dir", edge("results").toString(), "--json");
         assertEquals(0, rc, err.toString());
         JsonNode j = new ObjectMapper().readTree(out.toString());
         List<String> keys = new ArrayList<>();
@@ -66,7 +72,7 @@ class ScoreCommandTest {
 
     @Test
     void tableWithoutJson() throws Exception {
-        int rc = run("--mot-root", edge("root").toString(), "--results-dir", edge("results").toString());
+        int rc = run("--mot-root", edgeRoot().toString(), "--results-dir", edge("results").toString());
         assertEquals(0, rc, err.toString());
         String[] lines = out.toString().split("\n");
         assertEquals(5, lines.length);

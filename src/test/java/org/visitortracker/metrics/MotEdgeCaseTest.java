@@ -6,6 +6,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.visitortracker.core.model.BoundingBox;
 import org.visitortracker.mot.MotFormatException;
 import org.visitortracker.mot.MotRow;
+import org.visitortracker.testing.SyntheticSequences;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -31,8 +32,9 @@ class MotEdgeCaseTest {
         return Path.of(MotEdgeCaseTest.class.getResource("/parity/edge/expected.json").toURI()).getParent();
     }
 
-    private static MotScorer.RootScore edgeScore() throws Exception {
-        return new MotScorer().scoreRoot(edgeDir().resolve("root"), edgeDir().resolve("results"));
+    private MotScorer.RootScore edgeScore() throws Exception {
+        return new MotScorer().scoreRoot(SyntheticSequences.motRoot(edgeDir().resolve("sequences"), tmp.resolve("edge-root")),
+                edgeDir().resolve("results"));
     }
 
     private static JsonNode expected(String seq) throws Exception {

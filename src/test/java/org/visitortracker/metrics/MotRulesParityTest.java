@@ -3,6 +3,8 @@ package org.visitortracker.metrics;
 import com.fasterxml.jackson.databind.JsonNode;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
+import org.junit.jupiter.api.io.TempDir;
+import org.visitortracker.testing.SyntheticSequences;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -20,11 +22,14 @@ import java.util.List;
  * other way and counts one switch fewer. We follow SciPy, as TrackEval does.
  */
 class MotRulesParityTest {
+    @TempDir
+    Path tmp;
+
     @TestFactory
     List<DynamicTest> rules() throws Exception {
         Path dir = Path.of(getClass().getResource("/parity/rules/expected.json").toURI()).getParent();
         JsonNode doc = MotParityTest.readExpected(dir.resolve("expected.json"));
-        MotScorer.RootScore score = new MotScorer().scoreRoot(dir.resolve("root"), dir.resolve("results"));
+        MotScorer.RootScore score = new MotScorer().scoreRoot(SyntheticSequences.motRoot(dir.resolve("sequences"), tmp), dir.resolve("results"));
         List<DynamicTest> tests = new ArrayList<>();
         for (JsonNode s : doc.get("sequences")) {
             String seq = s.asText();
