@@ -81,19 +81,25 @@ public final class Platform implements AutoCloseable {
         for (Logger l : JADE_LOGGERS) l.setLevel(verbose ? Level.INFO : Level.SEVERE);
     }
 
-    public static Platform start(PlatformConfig cfg) {
-        Runtime rt = Runtime.instance();
-        rt.setCloseVM(false);
-        ProfileImpl p = new ProfileImpl(cfg.host(), cfg.port(), cfg.platformName(), true);
+    /** A container's profile: the main container's address, our own listening address, loopback-only if asked. */
+    private static ProfileImpl profile(PlatformConfig cfg, String mainHost, int mainPort, boolean main) {
+        ProfileImpl p = new ProfileImpl(mainHost, mainPort, cfg.platformName(), main);
         p.setParameter(Profile.LOCAL_HOST, cfg.host());
         p.setParameter(Profile.LOCAL_PORT, Integer.toString(cfg.port()));
-        if (!cfg.httpMtp()) p.setParameter("nomtp", "true");
         if (cfg.loopbackOnly()) {
             // -local-host alone still listens on every interface.
             p.setParameter("jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly", "true");
             p.setParameter("detect-main", "false");
         }
         p.setParameter(Profile.FILE_DIR, System.getProperty("java.io.tmpdir") + "/");
+        return p;
+    }
+
+    public static Platform start(PlatformConfig cfg) {
+        Runtime rt = Runtime.instance();
+        rt.setCloseVM(false);
+        ProfileImpl p = profile(cfg, cfg.host(), cfg.port(), true);
+        if (!cfg.httpMtp()) p.setParameter("nomtp", "true");
         AgentContainer c = rt.createMainContainer(p);
         if (c == null) {
             throw new IllegalStateException("JADE main container did not start on " + cfg.host() + ":" + cfg.port()
@@ -113,15 +119,7 @@ public final class Platform implements AutoCloseable {
     public static Platform join(PlatformConfig cfg, String mainHost, int mainPort) {
         Runtime rt = Runtime.instance();
         rt.setCloseVM(false);
-        ProfileImpl p = new ProfileImpl(mainHost, mainPort, cfg.platformName(), false);
-        p.setParameter(Profile.LOCAL_HOST, cfg.host());
-        p.setParameter(Profile.LOCAL_PORT, Integer.toString(cfg.port()));
-        if (cfg.loopbackOnly()) {
-            p.setParameter("jade_imtp_leap_JICP_JICPServer_acceptlocalhostonly", "true");
-            p.setParameter("detect-main", "false");
-        }
-        p.setParameter(Profile.FILE_DIR, System.getProperty("java.io.tmpdir") + "/");
-        AgentContainer c = rt.createAgentContainer(p);
+        AgentContainer c = rt.createAgentContainer(profile(cfg, mainHost, mainPort, false));
         if (c == null) {
             throw new IllegalStateException("cannot join the JADE main container at " + mainHost + ":" + mainPort);
         }
