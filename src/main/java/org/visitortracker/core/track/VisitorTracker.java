@@ -137,46 +137,22 @@ public final class VisitorTracker implements MultiObjectTracker {
         Set<Integer> matchedTracks = new HashSet<>();
         Set<Integer> matchedDets = new HashSet<>();
 
-        double[][] c1 = new double[active.size()][high.size()];
-        for (int i = 0; i < active.size(); i++) {
-            Track t = active.get(i);
-            BoundingBox p = t.kf.box();
-            for (int j = 0; j < high.size(); j++) {
-                int d = high.get(j);
-                double iou = p.iou(detections.get(d).box());
-                if (iou < cfg.iouThreshold() || iou <= 0) { c1[i][j] = Double.NaN; continue; }
-                double c = 1 - iou;
-                ColorHistogram a = appearances == null ? null : appearances.get(d);
-                if (a != null && t.model != null) c += cfg.appearanceWeight() * (1 - cfg.similarity(a, t.model));
-                c1[i][j] = c;
-            }
-        }
-        for (GatedAssignment.Pair p : GatedAssignment.solve(c1)) {
-            Track t = active.get(p.row());
-            int d = high.get(p.col());
-            matches.add(new AssociationStep.Match(t.key, d, p.cost()));
-            matchedTracks.add(t.key);
-            matchedDets.add(d);
-        }
+        assign(active, high, (t, p, d) -> {
+            double iou = p.iou(detections.get(d).box());
+            if (iou < cfg.iouThreshold() || iou <= 0) return Double.NaN;
+            double c = 1 - iou;
+            ColorHistogram a = appearances == null ? null : appearances.get(d);
+            if (a != null && t.model != null) c += cfg.appearanceWeight() * (1 - cfg.similarity(a, t.model));
+            return c;
+        }, matches, matchedTracks, matchedDets);
 
         if (cfg.lowScoreStage() && !low.isEmpty()) {
             List<Track> rest = new ArrayList<>();
             for (Track t : active) if (!matchedTracks.contains(t.key)) rest.add(t);
-            double[][] c2 = new double[rest.size()][low.size()];
-            for (int i = 0; i < rest.size(); i++) {
-                BoundingBox p = rest.get(i).kf.box();
-                for (int j = 0; j < low.size(); j++) {
-                    double iou = p.iou(detections.get(low.get(j)).box());
-                    c2[i][j] = iou < cfg.lowIouThreshold() || iou <= 0 ? Double.NaN : 1 - iou;
-                }
-            }
-            for (GatedAssignment.Pair p : GatedAssignment.solve(c2)) {
-                Track t = rest.get(p.row());
-                int d = low.get(p.col());
-                matches.add(new AssociationStep.Match(t.key, d, p.cost()));
-                matchedTracks.add(t.key);
-                matchedDets.add(d);
-            }
+            assign(rest, low, (t, p, d) -> {
+                double iou = p.iou(detections.get(d).box());
+                return iou < cfg.lowIouThreshold() || iou <= 0 ? Double.NaN : 1 - iou;
+            }, matches, matchedTracks, matchedDets);
         }
 
         // The search also sees detections that only continue an unconfirmed track: a visitor coming back
@@ -204,6 +180,29 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
         pending = new AssociationStep(frame, detections, appearances, matches, unmatched, newlyLost);
         return pending;
+    }
+
+    /** Cost of giving detection {@code d} to track {@code t} predicted at {@code p}; NaN outside the gate. */
+    private interface Cost {
+        double of(Track t, BoundingBox p, int d);
+    }
+
+    /** One association stage: exact minimum-cost assignment of {@code tracks} x {@code dets}, recorded as matches. */
+    private static void assign(List<Track> tracks, List<Integer> dets, Cost cost, List<AssociationStep.Match> matches,
+                               Set<Integer> matchedTracks, Set<Integer> matchedDets) {
+        double[][] c = new double[tracks.size()][dets.size()];
+        for (int i = 0; i < tracks.size(); i++) {
+            Track t = tracks.get(i);
+            BoundingBox p = t.kf.box();
+            for (int j = 0; j < dets.size(); j++) c[i][j] = cost.of(t, p, dets.get(j));
+        }
+        for (GatedAssignment.Pair pair : GatedAssignment.solve(c)) {
+            Track t = tracks.get(pair.row());
+            int d = dets.get(pair.col());
+            matches.add(new AssociationStep.Match(t.key, d, pair.cost()));
+            matchedTracks.add(t.key);
+            matchedDets.add(d);
+        }
     }
 
     @Override
