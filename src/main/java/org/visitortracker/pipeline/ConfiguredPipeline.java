@@ -51,8 +51,7 @@ public final class ConfiguredPipeline implements PipelineFactory {
         TrackerConfig t = TrackerConfig.from(s);
         // tracker.high-score is for det.txt boxes (Faster R-CNN: 39-51 % of its 0.6-0.9 boxes are people on
         // PETS09); our own detector's scores mean more (94 % in that band), so it brings its own split.
-        double ownDetectorHighScore = s.getDouble("detector.trackerHighScore", 0.7, 0, 1);
-        tracker = spec.detections() == null && spec.source() != null ? t.withHighScore(ownDetectorHighScore) : t;
+        tracker = spec.detections() == null && spec.source() != null ? t.withHighScore(detector.trackerHighScore()) : t;
         analysis = AnalysisConfig.from(s);
         histogram = HistogramConfig.from(s);
         sourceConfig = FrameSourceConfig.from(s);

@@ -37,6 +37,8 @@ import org.visitortracker.config.Settings;
  * @param headProminence    ground-plane: how far (in person heights) a head must rise above the silhouette
  *                          between it and the next head to count as a separate person
  * @param opencvThreads     threads of OpenCV's own pool, process-wide (1: every call in its caller's thread)
+ * @param trackerHighScore  score at or above which this detector's boxes enter the tracker's first stage (the
+ *                          role tracker.high-score plays for det.txt boxes, whose scores mean something else)
  */
 public record DetectorConfig(
         Method method,
@@ -66,7 +68,8 @@ public record DetectorConfig(
         double blobWeight,
         double minFill,
         double headProminence,
-        int opencvThreads) {
+        int opencvThreads,
+        double trackerHighScore) {
 
     public enum Method { CONTOUR, GROUND_PLANE, FUSION }
 
@@ -102,6 +105,7 @@ public record DetectorConfig(
         check("fusion.blobWeight", blobWeight, 0, 1);
         check("size.headProminence", headProminence, 0, 1);
         check("opencvThreads", opencvThreads, 0, 256);
+        check("trackerHighScore", trackerHighScore, 0, 1);
     }
 
     private static void check(String key, double v, double min, double max) {
@@ -141,12 +145,13 @@ public record DetectorConfig(
                 s.getDouble(PREFIX + "fusion.blobWeight", 0.5, 0, 1),
                 s.getDouble(PREFIX + "blob.minFill", 0.2, 0, 1),
                 s.getDouble(PREFIX + "size.headProminence", 1.0, 0, 1),
-                s.getInt(PREFIX + "opencvThreads", 1, 0, 256));
+                s.getInt(PREFIX + "opencvThreads", 1, 0, 256),
+                s.getDouble(PREFIX + "trackerHighScore", 0.7, 0, 1));
     }
 
     public DetectorConfig withMethod(Method m) {
         return new DetectorConfig(m, scale, history, varThreshold, detectShadows, learningRate, bootstrapFrames, openKernel, closeKernel,
                 minArea, minMotionFraction, minHeightRatio, splitWidthRatio, stackHeightRatio, mergeSlack, snap,
-                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, blobWeight, minFill, headProminence, opencvThreads);
+                hogHitThreshold, hogPersonHeight, hogFootRow, hogStride, hogMargin, hogMinConfirm, nmsIou, coverage, blobWeight, minFill, headProminence, opencvThreads, trackerHighScore);
     }
 }

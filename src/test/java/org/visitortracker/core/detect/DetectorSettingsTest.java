@@ -20,7 +20,6 @@ class DetectorSettingsTest {
         assertEquals(DetectorConfig.defaults(), DetectorConfig.from(s));
         assertEquals(HistogramConfig.defaults(), HistogramConfig.from(s));
         assertEquals(FrameSourceConfig.defaults(), FrameSourceConfig.from(s));
-        s.getDouble("detector.trackerHighScore", 0.7, 0, 1); // read by the pipeline; SettingsTest checks the whole file
         // every key of the section is read by one of them
         Set<String> ours = new TreeSet<>();
         for (String k : s.unknownKeys()) if (k.startsWith("detector.") || k.startsWith("histogram.")) ours.add(k);
