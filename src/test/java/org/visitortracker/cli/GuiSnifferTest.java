@@ -32,10 +32,14 @@ class GuiSnifferTest {
         assumeTrue(Files.isRegularFile(Path.of("data/vtest.avi")), "demo video missing: run bin/setup");
         Path out = Path.of("target/gui-test");
         Files.createDirectories(out);
-        Process xvfb = new ProcessBuilder("Xvfb", ":" + DISPLAY, "-screen", "0", "1280x1024x24", "-nolisten", "tcp")
-                .redirectErrorStream(true).redirectOutput(out.resolve("xvfb.log").toFile()).start();
+        // -displayfd: Xvfb writes the display number once it accepts clients, so nothing below races its start
+        Process xvfb = new ProcessBuilder("Xvfb", ":" + DISPLAY, "-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp")
+                .redirectError(out.resolve("xvfb.log").toFile()).start();
         Process run = null;
         try {
+            String ready = new java.io.BufferedReader(new java.io.InputStreamReader(xvfb.getInputStream())).readLine();
+            assertTrue(ready != null && ready.trim().equals(Integer.toString(DISPLAY)),
+                    "Xvfb did not start on :" + DISPLAY + ": " + Files.readString(out.resolve("xvfb.log")));
             String java = ProcessHandle.current().info().command().orElse("java");
             List<String> cmd = new ArrayList<>(List.of(java, "-Djava.library.path=/usr/lib/jni",
                     "-cp", System.getProperty("java.class.path"), Main.class.getName(),
