@@ -118,7 +118,8 @@
     <!--
       mvn -Pbenchmark verify: the MOT benchmark (docs/benchmark.md) in a forked JVM, written to target/benchmark/.
       Options: -Dmot.root= -Dmot.sequences=A,B -Dmot.detections=video|public -Dthresholds=0.65,0.7
-               -Dbench.max-frames=N; -Dbench.timing=true runs the running-time experiment instead.
+               -Dbench.max-frames=N -Dbench.external=NAME=DIR,... (other trackers' results, scored beside ours);
+               -Dbench.timing=true runs the running-time experiment instead.
       Tests are skipped in this profile (it measures; plain `mvn verify` tests).
     -->
     <profile>
@@ -132,6 +133,7 @@
         <bench.out>${project.build.directory}/benchmark</bench.out>
         <bench.max-frames>0</bench.max-frames>
         <bench.config></bench.config>
+        <bench.external></bench.external>
         <bench.timing.objects>10,50,100,200,400,700</bench.timing.objects>
         <bench.timing.frames>200</bench.timing.frames>
         <bench.timing.repeats>5</bench.timing.repeats>
@@ -173,6 +175,7 @@
                     <argument>-Dbench.out=${bench.out}</argument>
                     <argument>-Dbench.max-frames=${bench.max-frames}</argument>
                     <argument>-Dbench.config=${bench.config}</argument>
+                    <argument>-Dbench.external=${bench.external}</argument>
                     <argument>-Dbench.timing=${bench.timing}</argument>
                     <argument>-Dbench.timing.objects=${bench.timing.objects}</argument>
                     <argument>-Dbench.timing.frames=${bench.timing.frames}</argument>

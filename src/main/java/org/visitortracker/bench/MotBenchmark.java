@@ -47,6 +47,8 @@ import java.util.TreeMap;
  */
 public final class MotBenchmark {
     public static final String PUBLIC = "public", VIDEO = "video";
+    /** The benchmark's own configurations, in report order. */
+    static final List<String> CONFIGS = List.of("visitor-public", "paper-public", "visitor-video", "paper-video");
 
     /**
      * @param modes     public and/or video; empty = public for every sequence with a det.txt plus video for those with frames
@@ -54,7 +56,8 @@ public final class MotBenchmark {
      * @param maxFrames 0 = whole sequences; otherwise gt is cut to the frames run, for quick looks only
      */
     public record Options(Path root, List<String> sequences, Set<String> modes, List<Double> thresholds, Path out,
-                          int maxFrames, Path config, Map<String, String> videos, boolean sweep) {
+                          int maxFrames, Path config, Map<String, String> videos, boolean sweep,
+                          Map<String, Path> external) {
 
         public static Options fromSystem() {
             String modeText = prop("mot.detections", "");
@@ -93,7 +96,8 @@ public final class MotBenchmark {
             Path config = !cfg.isEmpty() ? Path.of(cfg) : Files.isRegularFile(Path.of("agents.properties")) ? Path.of("agents.properties") : null;
             return new Options(Path.of(prop("mot.root", "../shared/mot15/train")), list(prop("mot.sequences", "")), modes,
                     thresholds, Path.of(prop("bench.out", "target/benchmark")), maxFrames, config, videos,
-                    Boolean.parseBoolean(prop("bench.sweep", "true")));
+                    Boolean.parseBoolean(prop("bench.sweep", "true")),
+                    ExternalResults.parse(prop("bench.external", ""), CONFIGS));
         }
 
         Map<String, Object> toMap() {
@@ -106,6 +110,9 @@ public final class MotBenchmark {
             m.put("bench.config", config == null ? null : config.toString());
             m.put("bench.videos", videos);
             m.put("bench.sweep", sweep);
+            Map<String, String> ext = new LinkedHashMap<>();
+            external.forEach((k, v) -> ext.put(k, ReportWriter.shown(v)));
+            m.put("bench.external", ext);
             return m;
         }
     }
@@ -184,6 +191,11 @@ public final class MotBenchmark {
         configs.put("paper-video", "The paper's pipeline from the frames: `tracker.method=paper`, `detector.method=contour` (MOG2 + contours), "
                 + "`histogram.parts=1` (one histogram of the whole box), `tracker.similarity-threshold=" + baseThreshold + "`");
 
+        for (Map.Entry<String, Path> e : options.external().entrySet()) {
+            configs.put(e.getKey(), "Another tracker's results from `" + ReportWriter.shown(e.getValue()) + "` (`bench.external`): "
+                    + "not run by the benchmark, scored by the same scorer; no fps");
+        }
+
         Path out = options.out();
         List<Planned> plan = new ArrayList<>();
         for (BenchSequence s : publicSeqs) {
@@ -252,6 +264,9 @@ public final class MotBenchmark {
         } finally {
             bar = null;
         }
+        for (Map.Entry<String, Path> e : options.external().entrySet()) {
+            results.addAll(ExternalResults.score(e.getKey(), e.getValue(), seqs, out, notes));
+        }
 
         BenchReport report = new BenchReport(
                 ZonedDateTime.now(ZoneOffset.UTC).format(DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm 'UTC'")),
@@ -261,8 +276,10 @@ public final class MotBenchmark {
         for (String c : configs.keySet()) {
             MotMetrics all = ReportWriter.overall(report.runsOf(c));
             if (all != null) {
-                System.err.printf(Locale.ROOT, "%-15s OVERALL MOTA %5.1f  IDF1 %5.1f  HOTA %5.1f  (%.1f fps)%n", c,
-                        100 * all.mota(), 100 * all.idf1(), 100 * all.hota(), ReportWriter.overallFps(report.runsOf(c)));
+                double fps = ReportWriter.overallFps(report.runsOf(c));
+                System.err.printf(Locale.ROOT, "%-15s OVERALL MOTA %5.1f  IDF1 %5.1f  HOTA %5.1f%s%n", c,
+                        100 * all.mota(), 100 * all.idf1(), 100 * all.hota(),
+                        Double.isNaN(fps) ? "" : String.format(Locale.ROOT, "  (%.1f fps)", fps));
             }
         }
         System.err.println("benchmark: report " + out.resolve("report.md"));

@@ -84,6 +84,7 @@ public final class ReportWriter {
                     : metricsRow("**OVERALL** (" + scored + " scored)", all, overallFps(runs)));
         }
 
+        md.append(sideBySide(r));
         if (!r.sweep().isEmpty()) md.append(sweepTables(r));
 
         List<String> unscored = new ArrayList<>(new TreeSet<>(r.runs().stream()
@@ -103,6 +104,43 @@ public final class ReportWriter {
                 ? "None of them was under the MOT root of this run.\n"
                 : "Submission files were written for " + String.join(", ", present) + ".\n");
         for (String n : r.notes()) md.append("\n").append(n).append("\n");
+        return md.toString();
+    }
+
+    /**
+     * OVERALL of every configuration on the same footing: only the scored sequences every one of them ran,
+     * so that a configuration run on fewer sequences is not compared on a different set. Other trackers'
+     * results ({@code bench.external}) join the det.txt family: the tools that make them run on det.txt.
+     */
+    static String sideBySide(BenchReport r) {
+        Map<String, Map<String, RunResult>> scored = new LinkedHashMap<>();
+        for (String c : r.configs().keySet()) {
+            Map<String, RunResult> bySeq = new LinkedHashMap<>();
+            for (RunResult run : r.runsOf(c)) if (run.scored()) bySeq.put(run.sequence(), run);
+            if (!bySeq.isEmpty()) scored.put(c, bySeq);
+        }
+        StringBuilder md = new StringBuilder();
+        for (String family : List.of("public", "video")) {
+            List<String> cs = scored.keySet().stream().filter(c -> {
+                String mode = scored.get(c).values().iterator().next().mode();
+                return mode.equals(family) || family.equals("public") && mode.equals(ExternalResults.MODE);
+            }).toList();
+            if (cs.stream().noneMatch(c -> scored.get(c).values().iterator().next().mode().equals(family)) || cs.size() < 2) continue;
+            TreeSet<String> common = new TreeSet<>(scored.get(cs.get(0)).keySet());
+            for (String c : cs) common.retainAll(scored.get(c).keySet());
+            if (common.isEmpty()) continue;
+            md.append("\n## Side by side: ").append(family.equals("public") ? "det.txt boxes" : "from the frames").append("\n\n")
+                    .append("OVERALL on the ").append(common.size()).append(" sequences every configuration below scored (")
+                    .append(String.join(", ", common)).append(").\n\n")
+                    .append("| configuration | MOTA | IDF1 | HOTA | IDSW | FP | FN |\n|---|---:|---:|---:|---:|---:|---:|\n");
+            for (String c : cs) {
+                List<RunResult> runs = common.stream().map(scored.get(c)::get).toList();
+                MotMetrics all = overall(runs);
+                md.append("| ").append(c).append(" | ").append(pct(all.mota())).append(" | ").append(pct(all.idf1())).append(" | ")
+                        .append(pct(all.hota())).append(" | ").append(all.idsw()).append(" | ").append(all.fp()).append(" | ")
+                        .append(all.fn()).append(" |\n");
+            }
+        }
         return md.toString();
     }
 

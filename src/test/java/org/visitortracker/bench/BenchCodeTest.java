@@ -178,4 +178,64 @@ class BenchCodeTest {
         assertTrue(md.contains("10 objects, agents: 2 × \"race\""), md);
         assertTrue(Files.size(dir.resolve("timing.png")) > 0);
     }
+
+    @Test
+    void externalResultsAreCopiedScoredAndNamedWhenMissing(@TempDir Path root) throws IOException {
+        SyntheticScene.generate(3, 5, 1).write(root.resolve("mot/A"));
+        SyntheticScene.generate(3, 5, 2).write(root.resolve("mot/B"));
+        SyntheticScene.generate(3, 5, 3).write(root.resolve("mot/C"));
+        Files.delete(root.resolve("mot/C/gt/gt.txt"));
+        Path ext = Files.createDirectories(root.resolve("sort"));
+        Files.copy(root.resolve("mot/A/gt/gt.txt"), ext.resolve("A.txt"));
+        Files.writeString(ext.resolve("C.txt"), "1,1,10,10,5,5,1,-1,-1,-1\n");
+        List<BenchSequence> seqs = BenchSequence.discover(root.resolve("mot"), List.of(), Map.of());
+        List<String> notes = new ArrayList<>();
+
+        List<RunResult> r = ExternalResults.score("sort", ext, seqs, root.resolve("out"), notes);
+
+        assertEquals(List.of("A", "C"), r.stream().map(RunResult::sequence).toList());
+        assertEquals(1.0, r.get(0).metrics().mota(), 1e-12);
+        assertEquals(ExternalResults.MODE, r.get(0).mode());
+        assertTrue(Double.isNaN(r.get(0).fps()), "an external run has no fps");
+        assertTrue(Files.isRegularFile(root.resolve("out/sort/data/A.txt")), "copied into the submission layout");
+        assertFalse(r.get(1).scored() || r.get(1).failed(), "C has no gt: written, not scored");
+        assertEquals(List.of("sort: no results in " + ext + " for B."), notes);
+
+        Files.writeString(ext.resolve("A.txt"), "1,1,10,10,-5,5,1,-1,-1,-1\n");
+        RunResult bad = ExternalResults.score("sort", ext, seqs.subList(0, 1), root.resolve("out"), new ArrayList<>()).get(0);
+        assertTrue(bad.failed() && bad.error().contains("A.txt:1"), bad.error());
+    }
+
+    @Test
+    void externalOptionIsValidatedAtStart(@TempDir Path dir) {
+        assertEquals(Map.of("sort", dir, "byte-track.0.6", dir),
+                ExternalResults.parse("sort=" + dir + ", byte-track.0.6=" + dir, MotBenchmark.CONFIGS));
+        for (String bad : List.of("sort", "=x", "Sort=" + dir, "visitor-public=" + dir, "sweep-x=" + dir,
+                "a=" + dir + ",a=" + dir, "a=" + dir.resolve("missing"))) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> ExternalResults.parse(bad, MotBenchmark.CONFIGS), bad);
+            assertTrue(e.getMessage().startsWith("bench.external: "), e.getMessage());
+        }
+    }
+
+    @Test
+    void sideBySideComparesConfigurationsOnTheSequencesAllOfThemScored(@TempDir Path dir) {
+        MotEvaluator ev = new MotEvaluator();
+        MotMetrics perfect = ev.evaluate(rows(10, 1, 2), rows(10, 1, 2));
+        MotMetrics half = ev.evaluate(rows(10, 1, 2), rows(10, 1));
+        List<RunResult> runs = List.of(
+                new RunResult("visitor-public", "S1", "public", Map.of(), 10, 1.0, perfect, dir.resolve("a"), null),
+                new RunResult("visitor-public", "S2", "public", Map.of(), 10, 1.0, half, dir.resolve("b"), null),
+                new RunResult("sort", "S1", ExternalResults.MODE, Map.of(), 10, Double.NaN, half, dir.resolve("c"), null));
+        Map<String, String> configs = new java.util.LinkedHashMap<>();
+        configs.put("visitor-public", "ours");
+        configs.put("sort", "SORT");
+        BenchReport r = new BenchReport("2026-01-01 00:00 UTC", Map.of("cores", 2), Map.of(), configs, runs, List.of(), Map.of(), List.of());
+        String md = ReportWriter.markdown(r);
+        assertTrue(md.contains("## Side by side: det.txt boxes\n\nOVERALL on the 1 sequences every configuration below scored (S1)."), md);
+        assertTrue(md.contains("| visitor-public | 100.0 | 100.0 |"), md);
+        assertTrue(md.contains("| sort | 50.0 |"), md);
+        assertFalse(md.contains("Side by side: from the frames"), "no video run, and other trackers join the det.txt family: " + md);
+        assertTrue(md.contains("| **OVERALL** (1 scored) | 50.0 |"), "the external section keeps its own rows: " + md);
+    }
 }
