@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""How much of a det-only margin over SORT is luck: ours and SORT on randomly thinned det.txt boxes.
+
+IDF1 on one sequence turns on a few crossings (docs/tracker.md, "How stable a per-sequence IDF1 is"), so
+one run cannot say whether a margin of 0.08 or 0.10 is the tracker or the draw. For each seed this moves
+every det.txt box by Gaussian noise of --jitter (default 0.02) times its height in position and size, and
+drops it with probability --drop (default 0; gt untouched), then runs our tracker
+(TrackerAccuracyIT, defaults or -D keys given after --) and SORT (tools/sort_reference.py, defaults) on the
+same thinned boxes, scores both with our scorer, and prints MOTA / IDF1 of each and the margin, overall and
+for the halves A and B of docs/tracker.md, then mean and standard deviation over the seeds.
+Seed 0 is the unperturbed det.txt. A measuring aid, never part of the product; the thinned copies are
+written under --work (default /tmp/perturbation) and are derived from MOT15: do not commit them.
+
+usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
+       (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+import numpy as np
+
+HALVES = {'A': ['PETS09-S2L1', 'TUD-Campus', 'ETH-Pedcross2', 'KITTI-17'],
+          'B': ['TUD-Stadtmitte', 'ETH-Sunnyday', 'ADL-Rundle-8']}
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def thin(root, out, seed, drop, jitter):
+    """A copy of every gt sequence of root: each det.txt row kept with probability 1 - drop, and its
+    position and size moved by Gaussian noise of jitter x its height (sd); scores untouched."""
+    rng = np.random.default_rng(seed)
+    for name in sorted(os.listdir(root)):
+        src = os.path.join(root, name)
+        if not os.path.isfile(os.path.join(src, 'gt', 'gt.txt')):
+            continue
+        dst = os.path.join(out, name)
+        os.makedirs(os.path.join(dst, 'det'), exist_ok=True)
+        os.makedirs(os.path.join(dst, 'gt'), exist_ok=True)
+        shutil.copy(os.path.join(src, 'seqinfo.ini'), dst)
+        shutil.copy(os.path.join(src, 'gt', 'gt.txt'), os.path.join(dst, 'gt'))
+        with open(os.path.join(src, 'det', 'det.txt')) as fh:
+            rows = fh.readlines()
+        keep = rng.random(len(rows)) >= drop if seed else np.ones(len(rows), bool)
+        noise = rng.normal(0, jitter, (len(rows), 4)) if seed else np.zeros((len(rows), 4))
+        with open(os.path.join(dst, 'det', 'det.txt'), 'w') as fh:
+            for r, k, n in zip(rows, keep, noise):
+                if not k:
+                    continue
+                f = r.strip().split(',')
+                x, y, w, h = map(float, f[2:6])
+                x, y = x + n[0] * h, y + n[1] * h
+                w, h = max(1.0, w + n[2] * h), max(1.0, h + n[3] * h)
+                fh.write(','.join(f[:2] + [f'{v:.2f}' for v in (x, y, w, h)] + f[6:]) + '\n')
+
+
+def score(root, results):
+    out = subprocess.run([os.path.join(HERE, 'bin', 'visitor-tracker'), 'score', '--json', '--mot-root', root,
+                          '--results-dir', results], capture_output=True, text=True, check=True).stdout
+    return json.loads(out)['OVERALL']
+
+
+def split(results, work):
+    """Folders of each half's result files (the scorer's OVERALL of a folder is the half's figure)."""
+    dirs = {'all': results}
+    for half, seqs in HALVES.items():
+        d = os.path.join(work, 'half' + half)
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+        for s in seqs:
+            shutil.copy(os.path.join(results, s + '.txt'), d)
+        dirs[half] = d
+    return dirs
+
+
+def main():
+    argv = sys.argv[1:]
+    keys = argv[argv.index('--') + 1:] if '--' in argv else []
+    argv = argv[:argv.index('--')] if '--' in argv else argv
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('mot_root', nargs='?', default='../shared/mot15/train')
+    p.add_argument('--seeds', type=int, default=10)
+    p.add_argument('--drop', type=float, default=0.0)
+    p.add_argument('--jitter', type=float, default=0.02)
+    p.add_argument('--work', default='/tmp/perturbation')
+    a = p.parse_args(argv)
+    cp = open(os.path.join(HERE, 'target', 'classpath.txt')).read().strip()
+    java = ['java', '-Djava.library.path=/usr/lib/jni', *keys, '-cp',
+            f'{HERE}/target/classes:{HERE}/target/test-classes:{cp}', 'org.visitortracker.core.track.TrackerAccuracyIT']
+    table = []
+    print('seed  part  ours MOTA / IDF1   SORT MOTA / IDF1   margin MOTA / IDF1')
+    for seed in range(a.seeds + 1):
+        work = os.path.join(a.work, f'seed{seed}')
+        shutil.rmtree(work, ignore_errors=True)
+        root = os.path.join(work, 'mot')
+        thin(a.mot_root, root, seed, a.drop, a.jitter)
+        ours, sort = os.path.join(work, 'ours'), os.path.join(work, 'sort')
+        os.makedirs(sort)
+        subprocess.run([*java, root, ours], check=True, capture_output=True, cwd=HERE)
+        for name in sorted(os.listdir(root)):
+            subprocess.run([sys.executable, os.path.join(HERE, 'tools', 'sort_reference.py'),
+                            os.path.join(root, name, 'det', 'det.txt'), os.path.join(sort, name + '.txt')], check=True)
+        o, s = split(ours, os.path.join(work, 'ours-halves')), split(sort, os.path.join(work, 'sort-halves'))
+        for part in ('all', 'A', 'B'):
+            mo, ms = score(root, o[part]), score(root, s[part])
+            row = (seed, part, mo['MOTA'], mo['IDF1'], ms['MOTA'], ms['IDF1'])
+            table.append(row)
+            print(f'{seed:4d}  {part:4s}  {row[2]:.4f} / {row[3]:.4f}    {row[4]:.4f} / {row[5]:.4f}    '
+                  f'{row[2] - row[4]:+.4f} / {row[3] - row[5]:+.4f}', flush=True)
+    print(f'\nover seeds 1..{a.seeds} (drop {a.drop}, jitter {a.jitter}): mean (sd)')
+    for part in ('all', 'A', 'B'):
+        rows = [r for r in table if r[1] == part and r[0] > 0]
+        dm = [r[2] - r[4] for r in rows]
+        di = [r[3] - r[5] for r in rows]
+        sd = (lambda x: statistics.stdev(x) if len(x) > 1 else float('nan'))
+        print(f'{part:4s} ours {statistics.mean(r[2] for r in rows):.4f} / {statistics.mean(r[3] for r in rows):.4f}  '
+              f'SORT {statistics.mean(r[4] for r in rows):.4f} / {statistics.mean(r[5] for r in rows):.4f}  '
+              f'margin MOTA {statistics.mean(dm):+.4f} ({sd(dm):.4f})  IDF1 {statistics.mean(di):+.4f} ({sd(di):.4f})  '
+              f'IDF1 margin >= 0.10 in {sum(d >= 0.10 for d in di)} of {len(di)}')
+
+
+if __name__ == '__main__':
+    main()
