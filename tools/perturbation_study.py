@@ -13,6 +13,11 @@ written under --work (default /tmp/perturbation) and are derived from MOT15: do 
 
 usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
        (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
+
+--video-cache CACHE instead jitters the boxes of an AppearanceReplay cache of PETS09-S2L1 (our detector on
+the demo video, with histograms; docs/tracker.md "Commands" makes one), keeps each box's histogram, replays
+our tracker on every copy (-Dtracker.high-score=0.7 as the product, --fps 7) and prints MOTA / IDF1 / IDSW
+per seed and their mean: how much of the video figure is one draw. SORT is not run there.
 """
 import argparse
 import json
@@ -76,6 +81,50 @@ def split(results, work):
     return dirs
 
 
+def jitter_cache(src, dst, seed, jitter):
+    rng = np.random.default_rng(seed)
+    with open(src) as fi, open(dst, 'w') as fo:
+        for line in fi:
+            if line.startswith('F ') or not seed:
+                fo.write(line)
+                continue
+            t = line.rstrip('\n').split(' ')
+            h = float(t[3])
+            n = rng.normal(0, jitter, 4)
+            box = [float(t[0]) + n[0] * h, float(t[1]) + n[1] * h, max(1.0, float(t[2]) + n[2] * h), max(1.0, h + n[3] * h)]
+            fo.write(' '.join([repr(float(v)) for v in box] + t[4:]) + '\n')
+
+
+def video_study(a, java_base, keys):
+    if a.drop:
+        raise SystemExit('--drop is not supported with --video-cache (the cache counts boxes per frame)')
+    gt = os.path.join(a.mot_root, 'PETS09-S2L1', 'gt', 'gt.txt')
+    os.makedirs(a.work, exist_ok=True)
+    rows = []
+    print('seed  MOTA    IDF1    IDSW')
+    for seed in range(a.seeds + 1):
+        cache, out = os.path.join(a.work, f'video{seed}.cache'), os.path.join(a.work, f'video{seed}.txt')
+        jitter_cache(a.video_cache, cache, seed, a.jitter)
+        subprocess.run([*java_base, '-Dtracker.high-score=0.7', *keys, '-cp', java_base_cp(),
+                        'org.visitortracker.core.track.AppearanceReplay', 'replay', cache, str(a.fps), out],
+                       check=True, capture_output=True, cwd=HERE)
+        res = subprocess.run([os.path.join(HERE, 'bin', 'visitor-tracker'), 'score', '--json', '--gt', gt, '--results', out],
+                             capture_output=True, text=True, check=True).stdout
+        m = json.loads(res)
+        m = m if 'MOTA' in m else next(iter(m.values()))
+        rows.append((seed, m['MOTA'], m['IDF1'], m['IDSW']))
+        print(f'{seed:4d}  {m["MOTA"]:.4f}  {m["IDF1"]:.4f}  {m["IDSW"]}', flush=True)
+    j = [r for r in rows if r[0] > 0]
+    print(f'\nover seeds 1..{a.seeds} (jitter {a.jitter}): MOTA {statistics.mean(r[1] for r in j):.4f} '
+          f'({statistics.stdev(r[1] for r in j):.4f})  IDF1 {statistics.mean(r[2] for r in j):.4f} '
+          f'({statistics.stdev(r[2] for r in j):.4f}), IDF1 from {min(r[2] for r in j):.4f} to {max(r[2] for r in j):.4f}')
+
+
+def java_base_cp():
+    cp = open(os.path.join(HERE, 'target', 'classpath.txt')).read().strip()
+    return f'{HERE}/target/classes:{HERE}/target/test-classes:{cp}'
+
+
 def main():
     argv = sys.argv[1:]
     keys = argv[argv.index('--') + 1:] if '--' in argv else []
@@ -86,7 +135,11 @@ def main():
     p.add_argument('--drop', type=float, default=0.0)
     p.add_argument('--jitter', type=float, default=0.02)
     p.add_argument('--work', default='/tmp/perturbation')
+    p.add_argument('--video-cache')
+    p.add_argument('--fps', type=float, default=7)
     a = p.parse_args(argv)
+    if a.video_cache:
+        return video_study(a, ['java', '-Djava.library.path=/usr/lib/jni'], keys)
     cp = open(os.path.join(HERE, 'target', 'classpath.txt')).read().strip()
     java = ['java', '-Djava.library.path=/usr/lib/jni', *keys, '-cp',
             f'{HERE}/target/classes:{HERE}/target/test-classes:{cp}', 'org.visitortracker.core.track.TrackerAccuracyIT']
