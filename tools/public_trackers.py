@@ -8,8 +8,8 @@ side-by-side tables of docs/tracker.md. A measuring aid, never part of the produ
              camera-motion estimator needs frames and is left out, as every det-only run here does.
              Rows: every object norfair returns for the frame (it reports coasting objects too); corners
              that crossed are swapped back.
-  bytetrack  ByteTrack (Zhang et al. 2022) as packaged by roboflow supervision 0.26.1 (`sv.ByteTrack`, the
-             last release that ships it), its defaults (track_activation_threshold 0.25, lost_track_buffer
+  bytetrack  ByteTrack (Zhang et al. 2022) as packaged by roboflow supervision 0.26.1 (`sv.ByteTrack`; 0.31
+             no longer ships it), its defaults (track_activation_threshold 0.25, lost_track_buffer
              30, minimum_matching_threshold 0.8, minimum_consecutive_frames 1) and frame_rate from seqinfo.ini.
              Rows: the detections supervision returns with a tracker id (its own rule), boxes as detected.
 
@@ -18,8 +18,8 @@ The two packages pin incompatible numpy versions, so each gets its own virtual e
   python3 -m venv /tmp/bt && /tmp/bt/bin/pip install supervision==0.26.1
 usage: /tmp/nf/bin/python tools/public_trackers.py norfair   MOT_ROOT OUT_DIR
        /tmp/bt/bin/python tools/public_trackers.py bytetrack MOT_ROOT OUT_DIR [--activation 0.25]
-       (--activation: supervision's track_activation_threshold, ByteTrack's track_thresh; the original
-       ByteTrack release defaults to 0.5, supervision to 0.25)
+       (--activation: supervision's track_activation_threshold, ByteTrack's track_thresh: 0.25 in
+       supervision, 0.5 in ByteTrack's demo script, 0.6 in its MOTChallenge evaluation script tools/track.py)
 then   bin/visitor-tracker score --mot-root MOT_ROOT --results-dir OUT_DIR
 """
 import configparser
