@@ -43,10 +43,7 @@ class HistogramExtractorTest {
 
     /** The OpenCV tutorial's histogram: calcHist over H, S with 16x16 bins, then compareHist. */
     private static Mat opencvHist(Mat bgr, Mat mask) {
-        Mat hsv = new Mat(), hist = new Mat();
-        Imgproc.cvtColor(bgr, hsv, Imgproc.COLOR_BGR2HSV);
-        Imgproc.calcHist(List.of(hsv), new MatOfInt(0, 1), mask == null ? new Mat() : mask, hist,
-                new MatOfInt(16, 16), new MatOfFloat(0f, 180f, 0f, 256f), false);
+        Mat hist = countHist(bgr, mask);
         Core.normalize(hist, hist, 0, 1, Core.NORM_MINMAX);
         return hist;
     }
@@ -147,11 +144,12 @@ class HistogramExtractorTest {
         }
     }
 
-    /** calcHist's counts over H, S, 16 x 16 bins, not normalised. */
-    private static Mat countHist(Mat bgr) {
+    /** calcHist's counts over H, S, 16 x 16 bins (within {@code mask} when given), not normalised. */
+    private static Mat countHist(Mat bgr, Mat mask) {
         Mat hsv = new Mat(), hist = new Mat();
         Imgproc.cvtColor(bgr, hsv, Imgproc.COLOR_BGR2HSV);
-        Imgproc.calcHist(List.of(hsv), new MatOfInt(0, 1), new Mat(), hist, new MatOfInt(16, 16), new MatOfFloat(0f, 180f, 0f, 256f), false);
+        Imgproc.calcHist(List.of(hsv), new MatOfInt(0, 1), mask == null ? new Mat() : mask, hist,
+                new MatOfInt(16, 16), new MatOfFloat(0f, 180f, 0f, 256f), false);
         return hist;
     }
 
@@ -162,7 +160,7 @@ class HistogramExtractorTest {
                 Mat a = randomImage(seed), b = randomImage(seed + 50);
                 Imgproc.rectangle(a, new Point(0, 0), new Point(40, 70), new Scalar(10 * seed, 190, 40), -1);
                 BoundingBox all = new BoundingBox(0, 0, 80, 120);
-                double d = Imgproc.compareHist(countHist(a), countHist(b), Imgproc.HISTCMP_BHATTACHARYYA);
+                double d = Imgproc.compareHist(countHist(a, null), countHist(b, null), Imgproc.HISTCMP_BHATTACHARYYA);
                 // OpenCV's distance is sqrt(1 - coefficient), on any scale of the histograms (not a min-max shift)
                 assertEquals(1 - d * d, ex.extract(a, all, null).bhattacharyya(ex.extract(b, all, null)), 1e-5, "seed " + seed);
             }
