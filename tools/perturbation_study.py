@@ -9,7 +9,7 @@ drops it with probability --drop (default 0; gt untouched), then runs our tracke
 same thinned boxes, scores both with our scorer, and prints MOTA / IDF1 of each and the margin, overall and
 for the halves A and B of docs/tracker.md, then mean and standard deviation over the seeds.
 Seed 0 is the unperturbed det.txt. A measuring aid, never part of the product; the thinned copies are
-written under --work (default /tmp/perturbation) and are derived from MOT15: do not commit them.
+written under --work (default target/perturbation, relative to the project) and are derived from MOT15: do not commit them.
 
 usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
        (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
@@ -134,7 +134,7 @@ def main():
     p.add_argument('--seeds', type=int, default=10)
     p.add_argument('--drop', type=float, default=0.0)
     p.add_argument('--jitter', type=float, default=0.02)
-    p.add_argument('--work', default='/tmp/perturbation')
+    p.add_argument('--work', default=os.path.join(HERE, 'target', 'perturbation'))
     p.add_argument('--video-cache')
     p.add_argument('--fps', type=float, default=7)
     a = p.parse_args(argv)

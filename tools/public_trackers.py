@@ -13,11 +13,12 @@ side-by-side tables of docs/tracker.md. A measuring aid, never part of the produ
              30, minimum_matching_threshold 0.8, minimum_consecutive_frames 1) and frame_rate from seqinfo.ini.
              Rows: the detections supervision returns with a tracker id (its own rule), boxes as detected.
 
-The two packages pin incompatible numpy versions, so each gets its own virtual environment:
-  python3 -m venv /tmp/nf && /tmp/nf/bin/pip install norfair==2.3.0
-  python3 -m venv /tmp/bt && /tmp/bt/bin/pip install supervision==0.26.1
-usage: /tmp/nf/bin/python tools/public_trackers.py norfair   MOT_ROOT OUT_DIR
-       /tmp/bt/bin/python tools/public_trackers.py bytetrack MOT_ROOT OUT_DIR [--activation 0.25]
+The two packages pin incompatible numpy versions, so each gets its own virtual environment (anywhere;
+under target/ they go with `mvn clean`). From the project root:
+  python3 -m venv target/venv-norfair && target/venv-norfair/bin/pip install norfair==2.3.0
+  python3 -m venv target/venv-bytetrack && target/venv-bytetrack/bin/pip install supervision==0.26.1
+usage: target/venv-norfair/bin/python tools/public_trackers.py norfair     MOT_ROOT OUT_DIR
+       target/venv-bytetrack/bin/python tools/public_trackers.py bytetrack MOT_ROOT OUT_DIR [--activation 0.25]
        (--activation: supervision's track_activation_threshold, ByteTrack's track_thresh: 0.25 in
        supervision, 0.5 in ByteTrack's demo script, 0.6 in its MOTChallenge evaluation script tools/track.py)
 then   bin/visitor-tracker score --mot-root MOT_ROOT --results-dir OUT_DIR
