@@ -9,6 +9,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.regex.Pattern;
@@ -30,7 +31,7 @@ final class ExternalResults {
      * must not hide one of the benchmark's own configurations.
      */
     static Map<String, Path> parse(String value, List<String> reserved) {
-        Map<String, Path> out = new java.util.LinkedHashMap<>();
+        Map<String, Path> out = new LinkedHashMap<>();
         for (String kv : MotBenchmark.list(value)) {
             int eq = kv.indexOf('=');
             if (eq <= 0) throw new IllegalArgumentException("bench.external: '" + kv + "' is not NAME=DIR");

@@ -47,8 +47,10 @@ import java.util.TreeMap;
  */
 public final class MotBenchmark {
     public static final String PUBLIC = "public", VIDEO = "video";
+    static final String VISITOR_PUBLIC = "visitor-public", PAPER_PUBLIC = "paper-public",
+            VISITOR_VIDEO = "visitor-video", PAPER_VIDEO = "paper-video";
     /** The benchmark's own configurations, in report order. */
-    static final List<String> CONFIGS = List.of("visitor-public", "paper-public", "visitor-video", "paper-video");
+    static final List<String> CONFIGS = List.of(VISITOR_PUBLIC, PAPER_PUBLIC, VISITOR_VIDEO, PAPER_VIDEO);
 
     /**
      * @param modes     public and/or video; empty = public for every sequence with a det.txt plus video for those with frames
@@ -184,11 +186,11 @@ public final class MotBenchmark {
         String baseThreshold = ReportWriter.threshold(baseTracker.similarityThreshold());
         String baseDetector = methodName(DetectorConfig.from(base).method());
         Map<String, String> configs = new LinkedHashMap<>();
-        configs.put("visitor-public", "Our tracker (`tracker.method=visitor`) on `det/det.txt` boxes alone: no pixels, so no colour histograms");
-        configs.put("paper-public", "The paper's tracker (`tracker.method=paper`) on `det/det.txt` boxes alone: no pixels, so no "
+        configs.put(VISITOR_PUBLIC, "Our tracker (`tracker.method=visitor`) on `det/det.txt` boxes alone: no pixels, so no colour histograms");
+        configs.put(PAPER_PUBLIC, "The paper's tracker (`tracker.method=paper`) on `det/det.txt` boxes alone: no pixels, so no "
                 + "histograms and the paper's IoU fallback decides every match (not the paper's setting, a baseline)");
-        configs.put("visitor-video", "Our tracker (`tracker.method=visitor`) from the frames, `detector.method=" + baseDetector + "`");
-        configs.put("paper-video", "The paper's pipeline from the frames: `tracker.method=paper`, `detector.method=contour` (MOG2 + contours), "
+        configs.put(VISITOR_VIDEO, "Our tracker (`tracker.method=visitor`) from the frames, `detector.method=" + baseDetector + "`");
+        configs.put(PAPER_VIDEO, "The paper's pipeline from the frames: `tracker.method=paper`, `detector.method=contour` (MOG2 + contours), "
                 + "`histogram.parts=1` (one histogram of the whole box), `tracker.similarity-threshold=" + baseThreshold + "`");
 
         for (Map.Entry<String, Path> e : options.external().entrySet()) {
@@ -199,12 +201,12 @@ public final class MotBenchmark {
         Path out = options.out();
         List<Planned> plan = new ArrayList<>();
         for (BenchSequence s : publicSeqs) {
-            plan.add(planned("visitor-public", s, PUBLIC, Map.of("tracker.method", "visitor")));
-            plan.add(planned("paper-public", s, PUBLIC, Map.of("tracker.method", "paper")));
+            plan.add(planned(VISITOR_PUBLIC, s, PUBLIC, Map.of("tracker.method", "visitor")));
+            plan.add(planned(PAPER_PUBLIC, s, PUBLIC, Map.of("tracker.method", "paper")));
         }
         for (BenchSequence s : videoSeqs) {
-            plan.add(planned("visitor-video", s, VIDEO, Map.of("tracker.method", "visitor")));
-            plan.add(planned("paper-video", s, VIDEO, paperVideo(baseThreshold)));
+            plan.add(planned(VISITOR_VIDEO, s, VIDEO, Map.of("tracker.method", "visitor")));
+            plan.add(planned(PAPER_VIDEO, s, VIDEO, paperVideo(baseThreshold)));
         }
         List<Planned> paperSweep = new ArrayList<>();
         List<Planned> visitorProbe = new ArrayList<>();

@@ -114,28 +114,28 @@ public final class ReportWriter {
      */
     static String sideBySide(BenchReport r) {
         Map<String, Map<String, RunResult>> scored = new LinkedHashMap<>();
+        Map<String, String> modeOf = new LinkedHashMap<>();
         for (String c : r.configs().keySet()) {
             Map<String, RunResult> bySeq = new LinkedHashMap<>();
             for (RunResult run : r.runsOf(c)) if (run.scored()) bySeq.put(run.sequence(), run);
-            if (!bySeq.isEmpty()) scored.put(c, bySeq);
+            if (bySeq.isEmpty()) continue;
+            scored.put(c, bySeq);
+            modeOf.put(c, bySeq.values().iterator().next().mode());
         }
         StringBuilder md = new StringBuilder();
-        for (String family : List.of("public", "video")) {
-            List<String> cs = scored.keySet().stream().filter(c -> {
-                String mode = scored.get(c).values().iterator().next().mode();
-                return mode.equals(family) || family.equals("public") && mode.equals(ExternalResults.MODE);
-            }).toList();
-            if (cs.stream().noneMatch(c -> scored.get(c).values().iterator().next().mode().equals(family)) || cs.size() < 2) continue;
+        for (String family : List.of(MotBenchmark.PUBLIC, MotBenchmark.VIDEO)) {
+            List<String> cs = scored.keySet().stream().filter(c -> modeOf.get(c).equals(family)
+                    || family.equals(MotBenchmark.PUBLIC) && modeOf.get(c).equals(ExternalResults.MODE)).toList();
+            if (!modeOf.containsValue(family) || cs.size() < 2) continue;
             TreeSet<String> common = new TreeSet<>(scored.get(cs.get(0)).keySet());
             for (String c : cs) common.retainAll(scored.get(c).keySet());
             if (common.isEmpty()) continue;
-            md.append("\n## Side by side: ").append(family.equals("public") ? "det.txt boxes" : "from the frames").append("\n\n")
+            md.append("\n## Side by side: ").append(family.equals(MotBenchmark.PUBLIC) ? "det.txt boxes" : "from the frames").append("\n\n")
                     .append("OVERALL on the ").append(common.size()).append(" sequences every configuration below scored (")
                     .append(String.join(", ", common)).append(").\n\n")
                     .append("| configuration | MOTA | IDF1 | HOTA | IDSW | FP | FN |\n|---|---:|---:|---:|---:|---:|---:|\n");
             for (String c : cs) {
-                List<RunResult> runs = common.stream().map(scored.get(c)::get).toList();
-                MotMetrics all = overall(runs);
+                MotMetrics all = overall(common.stream().map(scored.get(c)::get).toList());
                 md.append("| ").append(c).append(" | ").append(pct(all.mota())).append(" | ").append(pct(all.idf1())).append(" | ")
                         .append(pct(all.hota())).append(" | ").append(all.idsw()).append(" | ").append(all.fp()).append(" | ")
                         .append(all.fn()).append(" |\n");
