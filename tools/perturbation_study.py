@@ -34,10 +34,24 @@ HALVES = {'A': ['PETS09-S2L1', 'TUD-Campus', 'ETH-Pedcross2', 'KITTI-17'],
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def thin(root, out, seed, drop, jitter):
+def subsample(lines, stride, phase):
+    """MOT rows of every stride-th frame from frame 1 + phase, renumbered 1, 2, 3..."""
+    out = []
+    for r in lines:
+        f = r.split(',', 1)
+        k = int(float(f[0])) - 1 - phase
+        if k >= 0 and k % stride == 0:
+            out.append(f'{k // stride + 1},{f[1]}')
+    return out
+
+
+def thin(root, out, seed, drop, jitter, stride=1):
     """A copy of every gt sequence of root: each det.txt row kept with probability 1 - drop, and its
-    position and size moved by Gaussian noise of jitter x its height (sd); scores untouched."""
+    position and size moved by Gaussian noise of jitter x its height (sd); scores untouched. With
+    stride > 1, only every stride-th frame is kept (det.txt and gt alike, renumbered; frame rate and
+    length in seqinfo.ini divided accordingly), starting at frame 1 + (seed - 1) mod stride."""
     rng = np.random.default_rng(seed)
+    phase = (seed - 1) % stride if seed else 0
     for name in sorted(os.listdir(root)):
         src = os.path.join(root, name)
         if not os.path.isfile(os.path.join(src, 'gt', 'gt.txt')):
@@ -45,10 +59,24 @@ def thin(root, out, seed, drop, jitter):
         dst = os.path.join(out, name)
         os.makedirs(os.path.join(dst, 'det'), exist_ok=True)
         os.makedirs(os.path.join(dst, 'gt'), exist_ok=True)
-        shutil.copy(os.path.join(src, 'seqinfo.ini'), dst)
-        shutil.copy(os.path.join(src, 'gt', 'gt.txt'), os.path.join(dst, 'gt'))
+        with open(os.path.join(src, 'seqinfo.ini')) as fh:
+            info = fh.read().splitlines()
+        with open(os.path.join(src, 'gt', 'gt.txt')) as fh:
+            gt = fh.readlines()
         with open(os.path.join(src, 'det', 'det.txt')) as fh:
             rows = fh.readlines()
+        if stride > 1:
+            gt, rows = subsample(gt, stride, phase), subsample(rows, stride, phase)
+            for i, line in enumerate(info):
+                key, _, value = line.partition('=')
+                if key == 'frameRate':
+                    info[i] = f'frameRate={float(value) / stride:g}'
+                elif key == 'seqLength':
+                    info[i] = f'seqLength={(int(value) - 1 - phase) // stride + 1}'
+        with open(os.path.join(dst, 'seqinfo.ini'), 'w') as fh:
+            fh.write('\n'.join(info) + '\n')
+        with open(os.path.join(dst, 'gt', 'gt.txt'), 'w') as fh:
+            fh.writelines(gt)
         keep = rng.random(len(rows)) >= drop if seed else np.ones(len(rows), bool)
         noise = rng.normal(0, jitter, (len(rows), 4)) if seed else np.zeros((len(rows), 4))
         with open(os.path.join(dst, 'det', 'det.txt'), 'w') as fh:
@@ -134,6 +162,8 @@ def main():
     p.add_argument('--seeds', type=int, default=10)
     p.add_argument('--drop', type=float, default=0.0)
     p.add_argument('--jitter', type=float, default=0.02)
+    p.add_argument('--stride', type=int, default=1,
+                   help='keep every N-th frame only (a lower frame rate); the seed picks the first frame')
     p.add_argument('--work', default=os.path.join(HERE, 'target', 'perturbation'))
     p.add_argument('--video-cache')
     p.add_argument('--fps', type=float, default=7)
@@ -149,7 +179,7 @@ def main():
         work = os.path.join(a.work, f'seed{seed}')
         shutil.rmtree(work, ignore_errors=True)
         root = os.path.join(work, 'mot')
-        thin(a.mot_root, root, seed, a.drop, a.jitter)
+        thin(a.mot_root, root, seed, a.drop, a.jitter, a.stride)
         ours, sort = os.path.join(work, 'ours'), os.path.join(work, 'sort')
         os.makedirs(sort)
         subprocess.run([*java, root, ours], check=True, capture_output=True, cwd=HERE)
@@ -163,7 +193,7 @@ def main():
             table.append(row)
             print(f'{seed:4d}  {part:4s}  {row[2]:.4f} / {row[3]:.4f}    {row[4]:.4f} / {row[5]:.4f}    '
                   f'{row[2] - row[4]:+.4f} / {row[3] - row[5]:+.4f}', flush=True)
-    print(f'\nover seeds 1..{a.seeds} (drop {a.drop}, jitter {a.jitter}): mean (sd)')
+    print(f'\nover seeds 1..{a.seeds} (drop {a.drop}, jitter {a.jitter}, stride {a.stride}): mean (sd)')
     for part in ('all', 'A', 'B'):
         rows = [r for r in table if r[1] == part and r[0] > 0]
         dm = [r[2] - r[4] for r in rows]

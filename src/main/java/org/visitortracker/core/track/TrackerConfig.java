@@ -16,7 +16,9 @@ public record TrackerConfig(
         double histogramAlpha,
         double iouThreshold,
         int minHits,
+        double minHitsSeconds,
         int maxAge,
+        double maxAgeSeconds,
         double highScore,
         boolean lowScoreStage,
         double lowIouThreshold,
@@ -61,7 +63,9 @@ public record TrackerConfig(
         }
         range("iou-threshold", iouThreshold, 0, 1);
         if (minHits < 1 || minHits > 100) throw new ConfigException(PREFIX + "min-hits", minHits + " is out of range; allowed 1 to 100");
+        range("min-hits-seconds", minHitsSeconds, 0, 3600);
         if (maxAge < 0 || maxAge > 1000) throw new ConfigException(PREFIX + "max-age", maxAge + " is out of range; allowed 0 to 1000");
+        range("max-age-seconds", maxAgeSeconds, 0, 3600);
         range("high-score", highScore, 0, 1);
         range("low-iou-threshold", lowIouThreshold, 0, 1);
         range("low-score-size-noise", lowScoreSizeNoise, 1, 10);
@@ -110,8 +114,8 @@ public record TrackerConfig(
      * that feeds its own detector's boxes sets it from the detector's configuration.
      */
     public TrackerConfig withHighScore(double score) {
-        return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, maxAge,
-                score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
+        return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, minHitsSeconds,
+                maxAge, maxAgeSeconds, score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
                 kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
                 appearanceMeasure, searchMinSimilarity, searchYoungTracks);
@@ -129,7 +133,9 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "histogram-alpha", 0.3, 0, 1),
                 s.getDouble(PREFIX + "iou-threshold", 0.3, 0, 1),
                 s.getInt(PREFIX + "min-hits", 3, 1, 100),
+                s.getDouble(PREFIX + "min-hits-seconds", 0.43, 0, 3600),
                 s.getInt(PREFIX + "max-age", 3, 0, 1000),
+                s.getDouble(PREFIX + "max-age-seconds", 0.43, 0, 3600),
                 s.getDouble(PREFIX + "high-score", 0.9, 0, 1),
                 s.getBoolean(PREFIX + "low-score-stage", true),
                 s.getDouble(PREFIX + "low-iou-threshold", 0.3, 0, 1),
@@ -152,6 +158,31 @@ public record TrackerConfig(
                 s.getEnum(PREFIX + "appearance-measure", AppearanceMeasure.BHATTACHARYYA),
                 s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1),
                 s.getBoolean(PREFIX + "search-young-tracks", true));
+    }
+
+    /**
+     * Frames a visitor coasts at {@code frameRate}: {@code max-age} frames, but never longer than
+     * {@code max-age-seconds} (and at least one frame while {@code max-age} is at least one). A miss of
+     * the detector lasts a frame or two whatever the frame rate, which is why coasting is counted in
+     * frames; but a prediction drifts with time, and at a low frame rate three frames are a long
+     * extrapolation. The cap is the longest coast the MOT15 sequences validated (3 frames at 7 fps);
+     * subsampled copies of them show that longer coasts lose identities (docs/tracker.md, "Frame rates
+     * below the tuning data's").
+     */
+    public int coastFrames(double frameRate) {
+        int byTime = (int) Math.floor(maxAgeSeconds * frameRate + 1e-9);
+        return Math.min(maxAge, Math.max(1, byTime));
+    }
+
+    /**
+     * Hits a track needs at {@code frameRate} to be confirmed: {@code min-hits}, but no more than fit in
+     * {@code min-hits-seconds}, and never fewer than two (one box is no evidence of a track) unless
+     * {@code min-hits} itself is lower. At a low frame rate three hits keep a new visitor unwritten for
+     * over a second; the cap is again the longest wait the MOT15 sequences validated (3 hits at 7 fps).
+     */
+    public int confirmationHits(double frameRate) {
+        int byTime = (int) Math.floor(minHitsSeconds * frameRate + 1e-9);
+        return Math.min(minHits, Math.max(2, byTime));
     }
 
     /** A duration in frames at {@code frameRate}, at least 0. */

@@ -25,8 +25,10 @@ import java.util.Set;
  *       gate IoU >= {@code iou-threshold}; exact assignment (Hungarian, Kuhn 1955).</li>
  *   <li>Stage 2 (ByteTrack, Zhang et al. 2022): tracks left over x lower-scored detections, IoU only,
  *       gate {@code low-iou-threshold}; unmatched low-scored detections are dropped, never start tracks.</li>
- *   <li>Confirmation after {@code min-hits} hits (tentative tracks die at their first miss); confirmed
- *       tracks coast {@code max-age} frames on the filter's prediction, then are lost: handed to the
+ *   <li>Confirmation after {@code min-hits} hits (at most {@code min-hits-seconds},
+ *       {@link TrackerConfig#confirmationHits}; tentative tracks die at their first miss); confirmed
+ *       tracks coast {@code max-age} frames (at most {@code max-age-seconds}, {@link TrackerConfig#coastFrames})
+ *       on the filter's prediction, then are lost: handed to the
  *       {@link LostVisitorSearch} for {@code search-seconds}, after which they depart.</li>
  *   <li>With histograms, the search may also give a lost visitor a track confirmed while the visitor was
  *       still coasting (see {@code young}); the visitor takes the track over and the young id departs.</li>
@@ -44,6 +46,8 @@ public final class VisitorTracker implements MultiObjectTracker {
 
     private final TrackerConfig cfg;
     private final int maxLostFrames;
+    private final int maxAge;
+    private final int minHits;
     private final int maxGap;
     private final double minTrackScore;
     private final LostVisitorSearch search;
@@ -64,6 +68,8 @@ public final class VisitorTracker implements MultiObjectTracker {
         if (!(frameRate > 0)) throw new IllegalArgumentException("frame rate must be > 0, got " + frameRate);
         this.cfg = cfg;
         this.maxLostFrames = TrackerConfig.frames(cfg.searchSeconds(), frameRate);
+        this.maxAge = cfg.coastFrames(frameRate);
+        this.minHits = cfg.confirmationHits(frameRate);
         this.maxGap = TrackerConfig.frames(cfg.interpolateMaxGapSeconds(), frameRate);
         this.search = search;
         this.minTrackScore = cfg.highScore() - cfg.trackScoreMargin();
@@ -176,7 +182,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         }
         List<LostVisitor> newlyLost = new ArrayList<>();
         for (Track t : active) {
-            if (!matchedTracks.contains(t.key) && t.confirmed() && t.misses > cfg.maxAge()) newlyLost.add(t.snapshot());
+            if (!matchedTracks.contains(t.key) && t.confirmed() && t.misses > maxAge) newlyLost.add(t.snapshot());
         }
         pending = new AssociationStep(frame, detections, appearances, matches, unmatched, newlyLost);
         return pending;
@@ -214,7 +220,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         List<ColorHistogram> apps = step.appearances();
         Map<Integer, Integer> merged = new LinkedHashMap<>();
         List<Integer> born = new ArrayList<>(), lost = new ArrayList<>(), recovered = new ArrayList<>(), departed = new ArrayList<>();
-        boolean warmUp = frame < firstFrame + cfg.minHits();
+        boolean warmUp = frame < firstFrame + minHits;
 
         Map<Integer, Track> byKey = new HashMap<>();
         for (Track t : active) byKey.put(t.key, t);
@@ -264,7 +270,7 @@ public final class VisitorTracker implements MultiObjectTracker {
             }
             t.observe(frame, dets.get(di), apps == null ? null : apps.get(di), true);
             matched.add(t.key);
-            if (!t.confirmed() && (t.hits >= cfg.minHits() || warmUp) && t.supported()) confirm(t, born);
+            if (!t.confirmed() && (t.hits >= minHits || warmUp) && t.supported()) confirm(t, born);
         }
         for (Iterator<Track> it = active.iterator(); it.hasNext(); ) {
             Track t = it.next();
@@ -299,7 +305,7 @@ public final class VisitorTracker implements MultiObjectTracker {
             if (claimed.containsKey(u.index()) || usedDets.contains(u.index())) continue;
             Track t = new Track(frame, u.detection(), u.appearance());
             active.add(t);
-            if (warmUp || cfg.minHits() <= 1) confirm(t, born);
+            if (warmUp || minHits <= 1) confirm(t, born);
         }
 
         for (Iterator<Track> it = lostTracks.values().iterator(); it.hasNext(); ) {
@@ -321,7 +327,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
     /**
      * A confirmed track young enough to have been started while a visitor it continues was still coasting
-     * (a visitor is lost only after {@code max-age} missed frames, a new track is confirmed after
+     * (a visitor is lost only after its coasting frames, a new track is confirmed after
      * {@code min-hits}: someone who turns round or whose box jumps gets a new id before the old one is
      * searched for). The search may give such a track's detection back to a lost visitor, who then takes
      * the track over; the young id departs. Only with histograms: taking over a confirmed visitor needs
@@ -329,7 +335,7 @@ public final class VisitorTracker implements MultiObjectTracker {
      */
     private boolean young(Track t, int frame, List<ColorHistogram> appearances) {
         return cfg.searchYoungTracks() && appearances != null && t.confirmed()
-                && frame - t.startFrame <= cfg.maxAge() + cfg.minHits();
+                && frame - t.startFrame <= maxAge + minHits;
     }
 
     private void confirm(Track t, List<Integer> born) {

@@ -63,13 +63,41 @@ class TrackerConfigTest {
     void compactConstructorValidatesToo() {
         TrackerConfig d = TrackerConfig.defaults();
         ConfigException e = assertThrows(ConfigException.class, () -> new TrackerConfig(d.method(), d.similarityThreshold(),
-                d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.maxAge(), d.highScore(), d.lowScoreStage(),
+                d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.minHitsSeconds(), d.maxAge(), d.maxAgeSeconds(), d.highScore(), d.lowScoreStage(),
                 d.lowIouThreshold(), d.lowScoreSizeNoise(), d.trackScoreMargin(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
                 d.searchSizeRatio(), d.searchAppearanceWeight(), d.searchReentrySimilarity(), d.kalmanPositionNoise(), d.kalmanVelocityNoise(),
                 d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.kalmanHeightFactor(), d.interpolate(), d.interpolateMaxGapSeconds(),
                 d.appearanceMeasure(), d.searchMinSimilarity(), d.searchYoungTracks()));
         assertEquals("tracker.min-hits", e.key());
         assertEquals("tracker.min-hits: 0 is out of range; allowed 1 to 100", e.getMessage());
+    }
+
+    @Test
+    void coastingIsCappedInSeconds() {
+        TrackerConfig d = TrackerConfig.defaults();
+        assertEquals(0.43, d.maxAgeSeconds());
+        assertEquals(3, d.coastFrames(7), "3 frames at 7 fps are 0.43 s: the cap changes nothing there");
+        assertEquals(3, d.coastFrames(30));
+        assertEquals(2, d.coastFrames(14.0 / 3));
+        assertEquals(1, d.coastFrames(2.5));
+        assertEquals(1, d.coastFrames(0.5), "at least one frame");
+        TrackerConfig none = TrackerConfig.from(Settings.of(Map.of("tracker.max-age", "0")));
+        assertEquals(0, none.coastFrames(30));
+        ConfigException e = assertThrows(ConfigException.class,
+                () -> TrackerConfig.from(Settings.of(Map.of("tracker.max-age-seconds", "-1"))));
+        assertEquals("tracker.max-age-seconds", e.key());
+    }
+
+    @Test
+    void confirmationIsCappedInSecondsButNeedsTwoHits() {
+        TrackerConfig d = TrackerConfig.defaults();
+        assertEquals(0.43, d.minHitsSeconds());
+        assertEquals(3, d.confirmationHits(7));
+        assertEquals(3, d.confirmationHits(25));
+        assertEquals(2, d.confirmationHits(14.0 / 3));
+        assertEquals(2, d.confirmationHits(2.5), "never fewer than two hits");
+        TrackerConfig one = TrackerConfig.from(Settings.of(Map.of("tracker.min-hits", "1")));
+        assertEquals(1, one.confirmationHits(2.5));
     }
 
     @Test
