@@ -8,10 +8,13 @@ drops it with probability --drop (default 0; gt untouched), then runs our tracke
 (TrackerAccuracyIT, defaults or -D keys given after --) and SORT (tools/sort_reference.py, defaults) on the
 same thinned boxes, scores both with our scorer, and prints MOTA / IDF1 of each and the margin, overall and
 for the halves A and B of docs/tracker.md, then mean and standard deviation over the seeds.
-Seed 0 is the unperturbed det.txt. A measuring aid, never part of the product; the thinned copies are
+--stride N keeps every N-th frame only (det.txt and gt, renumbered; seqinfo.ini's frame rate divided by N),
+starting at frame 1 + (seed - 1) mod N: frame rates below the shared sequences' 7-30 fps. With --jitter 0
+--seeds N the seeds are the N distinct subsamples.
+Seed 0 is the unperturbed det.txt (with --stride, the subsample from frame 1). A measuring aid, never part of the product; the thinned copies are
 written under --work (default target/perturbation, relative to the project) and are derived from MOT15: do not commit them.
 
-usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
+usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--stride 1] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
        (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
 
 --video-cache CACHE instead jitters the boxes of an AppearanceReplay cache of PETS09-S2L1 (our detector on
