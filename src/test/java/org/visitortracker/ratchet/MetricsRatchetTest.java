@@ -24,7 +24,9 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * The metrics ratchet (after norfair's): the default configuration is run on every shared MOT15
- * sequence with ground truth (Faster R-CNN boxes alone) and on PETS09-S2L1 from the demo video, scored,
+ * sequence with ground truth (Faster R-CNN boxes alone), on the same sequences at a third of their frame
+ * rate (every third frame of det.txt and gt: 2.3 to 10 fps, below the rates the defaults were tuned at,
+ * docs/tracker.md "Frame rates below the tuning data's") and on PETS09-S2L1 from the demo video, scored,
  * and compared with the checked-in baseline {@code src/test/resources/ratchet/baseline.json}. A figure
  * more than {@link #TOLERANCE} below its baseline fails the build. After an improvement, raise the
  * baseline: {@code mvn test -Dtest=MetricsRatchetTest -Dratchet.update=true}, and commit it.
@@ -35,6 +37,7 @@ class MetricsRatchetTest {
     static final List<String> SEQUENCES = List.of("ADL-Rundle-8", "ETH-Pedcross2", "ETH-Sunnyday", "KITTI-17",
             "PETS09-S2L1", "TUD-Campus", "TUD-Stadtmitte");
     static final List<String> FIGURES = List.of("MOTA", "IDF1", "HOTA");
+    static final int STRIDE = 3;
 
     @Test
     void noFigureFallsBelowItsBaseline() throws Exception {
@@ -55,6 +58,18 @@ class MetricsRatchetTest {
             measured.put("det/" + seq, figures(m));
         }
         measured.put("det/OVERALL", figures(MotMetrics.combine(detOnly)));
+        List<MotMetrics> slow = new ArrayList<>();
+        for (String seq : SEQUENCES) {
+            Path dir = out.resolve("stride" + STRIDE).resolve(seq);
+            subsample(root.resolve(seq), dir, STRIDE);
+            Path res = out.resolve("det-stride" + STRIDE).resolve(seq + ".txt");
+            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(null, dir.resolve("det/det.txt"), dir.resolve("seqinfo.ini"), seq, 0), settings);
+            SingleThreadRunner.run(new RunContext(p, null, res, null));
+            MotMetrics m = scorer.scoreFiles(dir.resolve("gt/gt.txt"), res);
+            slow.add(m);
+            measured.put("det-stride" + STRIDE + "/" + seq, figures(m));
+        }
+        measured.put("det-stride" + STRIDE + "/OVERALL", figures(MotMetrics.combine(slow)));
         Path video = Path.of("data/vtest.avi");
         if (Files.isRegularFile(video)) {
             Path res = out.resolve("video").resolve("PETS09-S2L1.txt");
@@ -73,10 +88,10 @@ class MetricsRatchetTest {
         @SuppressWarnings("unchecked")
         Map<String, Map<String, Double>> baseline = json.readValue(BASELINE.toFile(), Map.class);
         List<String> regressions = new ArrayList<>(), improvements = new ArrayList<>();
-        StringBuilder table = new StringBuilder(String.format(Locale.ROOT, "%-22s %8s %8s %8s%n", "run", "MOTA", "IDF1", "HOTA"));
+        StringBuilder table = new StringBuilder(String.format(Locale.ROOT, "%-28s %8s %8s %8s%n", "run", "MOTA", "IDF1", "HOTA"));
         for (Map.Entry<String, Map<String, Double>> e : measured.entrySet()) {
             Map<String, Double> base = baseline.get(e.getKey());
-            table.append(String.format(Locale.ROOT, "%-22s %8.4f %8.4f %8.4f%n", e.getKey(),
+            table.append(String.format(Locale.ROOT, "%-28s %8.4f %8.4f %8.4f%n", e.getKey(),
                     e.getValue().get("MOTA"), e.getValue().get("IDF1"), e.getValue().get("HOTA")));
             if (base == null) continue;
             for (String f : FIGURES) {
@@ -90,6 +105,32 @@ class MetricsRatchetTest {
             System.out.println("improved beyond the baseline (raise it with -Dratchet.update=true): " + improvements);
         }
         assertTrue(regressions.isEmpty(), "metrics regressed:\n" + String.join("\n", regressions) + "\n" + table);
+    }
+
+    /**
+     * Every {@code stride}-th frame of a MOT15 sequence from frame 1, renumbered 1, 2, 3..., with the frame
+     * rate and length of seqinfo.ini divided accordingly (as tools/perturbation_study.py --stride).
+     */
+    static void subsample(Path src, Path dst, int stride) throws java.io.IOException {
+        for (String f : List.of("det/det.txt", "gt/gt.txt")) {
+            List<String> kept = new ArrayList<>();
+            for (String line : Files.readAllLines(src.resolve(f))) {
+                int comma = line.indexOf(',');
+                if (comma < 0) continue;
+                int k = (int) Double.parseDouble(line.substring(0, comma)) - 1;
+                if (k % stride == 0) kept.add((k / stride + 1) + line.substring(comma));
+            }
+            Files.createDirectories(dst.resolve(f).getParent());
+            Files.write(dst.resolve(f), kept);
+        }
+        List<String> info = new ArrayList<>();
+        for (String line : Files.readAllLines(src.resolve("seqinfo.ini"))) {
+            String[] kv = line.split("=", 2);
+            if (kv[0].equals("frameRate")) line = "frameRate=" + Double.parseDouble(kv[1]) / stride;
+            else if (kv[0].equals("seqLength")) line = "seqLength=" + ((Integer.parseInt(kv[1].trim()) - 1) / stride + 1);
+            info.add(line);
+        }
+        Files.write(dst.resolve("seqinfo.ini"), info);
     }
 
     static Map<String, Double> figures(MotMetrics m) {
