@@ -11,10 +11,13 @@ for the halves A and B of docs/tracker.md, then mean and standard deviation over
 --stride N keeps every N-th frame only (det.txt and gt, renumbered; seqinfo.ini's frame rate divided by N),
 starting at frame 1 + (seed - 1) mod N: frame rates below the shared sequences' 7-30 fps. With --jitter 0
 --seeds N the seeds are the N distinct subsamples.
+--reverse plays every sequence backwards (frame k becomes seqLength + 1 - k in det.txt and gt): exactly the
+same boxes, so the same detection quality, but an online tracker meets every crossing from the other side.
+It is one more draw of the crossing decisions that is free of the selection of tuning on the forward run.
 Seed 0 is the unperturbed det.txt (with --stride, the subsample from frame 1). A measuring aid, never part of the product; the thinned copies are
 written under --work (default target/perturbation, relative to the project) and are derived from MOT15: do not commit them.
 
-usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--stride 1] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
+usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--stride 1] [--reverse] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
        (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
 
 --video-cache CACHE instead jitters the boxes of an AppearanceReplay cache of PETS09-S2L1 (our detector on
@@ -48,7 +51,17 @@ def subsample(lines, stride, phase):
     return out
 
 
-def thin(root, out, seed, drop, jitter, stride=1):
+def reverse(lines, length):
+    """MOT rows with time reversed: frame k becomes length + 1 - k, rows sorted by the new frame."""
+    rows = []
+    for r in lines:
+        f = r.split(',', 1)
+        rows.append((length + 1 - int(float(f[0])), f[1]))
+    rows.sort(key=lambda t: t[0])
+    return [f'{k},{rest}' for k, rest in rows]
+
+
+def thin(root, out, seed, drop, jitter, stride=1, backwards=False):
     """A copy of every gt sequence of root: each det.txt row kept with probability 1 - drop, and its
     position and size moved by Gaussian noise of jitter x its height (sd); scores untouched. With
     stride > 1, only every stride-th frame is kept (det.txt and gt alike, renumbered; frame rate and
@@ -68,6 +81,9 @@ def thin(root, out, seed, drop, jitter, stride=1):
             gt = fh.readlines()
         with open(os.path.join(src, 'det', 'det.txt')) as fh:
             rows = fh.readlines()
+        if backwards:
+            length = int(next(v for k, _, v in (l.partition('=') for l in info) if k == 'seqLength'))
+            gt, rows = reverse(gt, length), reverse(rows, length)
         if stride > 1:
             gt, rows = subsample(gt, stride, phase), subsample(rows, stride, phase)
             for i, line in enumerate(info):
@@ -165,6 +181,8 @@ def main():
     p.add_argument('--seeds', type=int, default=10)
     p.add_argument('--drop', type=float, default=0.0)
     p.add_argument('--jitter', type=float, default=0.02)
+    p.add_argument('--reverse', action='store_true',
+                   help='play every sequence backwards (det.txt and gt): the same boxes, other crossing decisions')
     p.add_argument('--stride', type=int, default=1,
                    help='keep every N-th frame only (a lower frame rate); the seed picks the first frame')
     p.add_argument('--work', default=os.path.join(HERE, 'target', 'perturbation'))
@@ -182,7 +200,7 @@ def main():
         work = os.path.join(a.work, f'seed{seed}')
         shutil.rmtree(work, ignore_errors=True)
         root = os.path.join(work, 'mot')
-        thin(a.mot_root, root, seed, a.drop, a.jitter, a.stride)
+        thin(a.mot_root, root, seed, a.drop, a.jitter, a.stride, a.reverse)
         ours, sort = os.path.join(work, 'ours'), os.path.join(work, 'sort')
         os.makedirs(sort)
         subprocess.run([*java, root, ours], check=True, capture_output=True, cwd=HERE)
@@ -196,7 +214,7 @@ def main():
             table.append(row)
             print(f'{seed:4d}  {part:4s}  {row[2]:.4f} / {row[3]:.4f}    {row[4]:.4f} / {row[5]:.4f}    '
                   f'{row[2] - row[4]:+.4f} / {row[3] - row[5]:+.4f}', flush=True)
-    print(f'\nover seeds 1..{a.seeds} (drop {a.drop}, jitter {a.jitter}, stride {a.stride}): mean (sd)')
+    print(f'\nover seeds 1..{a.seeds} (drop {a.drop}, jitter {a.jitter}, stride {a.stride}, reverse {a.reverse}): mean (sd)')
     for part in ('all', 'A', 'B'):
         rows = [r for r in table if r[1] == part and r[0] > 0]
         dm = [r[2] - r[4] for r in rows]
