@@ -170,8 +170,7 @@ public record TrackerConfig(
      * below the tuning data's").
      */
     public int coastFrames(double frameRate) {
-        int byTime = (int) Math.floor(maxAgeSeconds * frameRate + 1e-9);
-        return Math.min(maxAge, Math.max(1, byTime));
+        return Math.min(maxAge, Math.max(1, framesWithin(maxAgeSeconds, frameRate)));
     }
 
     /**
@@ -181,8 +180,12 @@ public record TrackerConfig(
      * over a second; the cap is again the longest wait the MOT15 sequences validated (3 hits at 7 fps).
      */
     public int confirmationHits(double frameRate) {
-        int byTime = (int) Math.floor(minHitsSeconds * frameRate + 1e-9);
-        return Math.min(minHits, Math.max(2, byTime));
+        return Math.min(minHits, Math.max(2, framesWithin(minHitsSeconds, frameRate)));
+    }
+
+    /** Whole frames that fit in {@code seconds}; the epsilon keeps e.g. 3/7 s at 7 fps at 3 frames. */
+    static int framesWithin(double seconds, double frameRate) {
+        return (int) Math.floor(seconds * frameRate + 1e-9);
     }
 
     /** A duration in frames at {@code frameRate}, at least 0. */
