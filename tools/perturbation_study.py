@@ -23,7 +23,9 @@ usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--st
 --video-cache CACHE instead jitters the boxes of an AppearanceReplay cache of PETS09-S2L1 (our detector on
 the demo video, with histograms; docs/tracker.md "Commands" makes one), keeps each box's histogram, replays
 our tracker on every copy (-Dtracker.high-score=0.7 as the product, --fps 7) and prints MOTA / IDF1 / IDSW
-per seed and their mean: how much of the video figure is one draw. SORT is not run there.
+per seed and their mean: how much of the video figure is one draw. SORT is not run there. With --stride N
+(and --jitter 0 --seeds N) it keeps every N-th frame of the cache and of the gt instead and replays at
+--fps / N: the tracker at a lower frame rate, on the boxes the detector found at the full rate.
 """
 import argparse
 import json
@@ -142,29 +144,55 @@ def jitter_cache(src, dst, seed, jitter):
             fo.write(' '.join([repr(float(v)) for v in box] + t[4:]) + '\n')
 
 
+def subsample_cache(src, dst, stride, phase):
+    """An AppearanceReplay cache of every stride-th frame from frame 1 + phase, renumbered."""
+    keep = False
+    with open(src) as fi, open(dst, 'w') as fo:
+        for line in fi:
+            if line.startswith('F '):
+                _, k, n = line.split()
+                k = int(k) - 1 - phase
+                keep = k >= 0 and k % stride == 0
+                if keep:
+                    fo.write(f'F {k // stride + 1} {n}\n')
+            elif keep:
+                fo.write(line)
+
+
 def video_study(a, java_base, keys):
-    if a.drop:
-        raise SystemExit('--drop is not supported with --video-cache (the cache counts boxes per frame)')
+    if a.drop or a.reverse:
+        raise SystemExit('--drop and --reverse are not supported with --video-cache')
     gt = os.path.join(a.mot_root, 'PETS09-S2L1', 'gt', 'gt.txt')
     os.makedirs(a.work, exist_ok=True)
     rows = []
     print('seed  MOTA    IDF1    IDSW')
     for seed in range(a.seeds + 1):
         cache, out = os.path.join(a.work, f'video{seed}.cache'), os.path.join(a.work, f'video{seed}.txt')
-        jitter_cache(a.video_cache, cache, seed, a.jitter)
+        seed_gt, fps = gt, a.fps
+        if a.stride > 1:
+            phase = (seed - 1) % a.stride if seed else 0
+            thinned = os.path.join(a.work, f'video{seed}.thinned.cache')
+            subsample_cache(a.video_cache, thinned, a.stride, phase)
+            jitter_cache(thinned, cache, seed if a.jitter else 0, a.jitter)
+            seed_gt, fps = os.path.join(a.work, f'video{seed}.gt.txt'), a.fps / a.stride
+            with open(gt) as fi, open(seed_gt, 'w') as fo:
+                fo.writelines(subsample(fi.readlines(), a.stride, phase))
+        else:
+            jitter_cache(a.video_cache, cache, seed, a.jitter)
         subprocess.run([*java_base, '-Dtracker.high-score=0.7', *keys, '-cp', java_base_cp(),
-                        'org.visitortracker.core.track.AppearanceReplay', 'replay', cache, str(a.fps), out],
+                        'org.visitortracker.core.track.AppearanceReplay', 'replay', cache, repr(fps), out],
                        check=True, capture_output=True, cwd=HERE)
-        res = subprocess.run([os.path.join(HERE, 'bin', 'visitor-tracker'), 'score', '--json', '--gt', gt, '--results', out],
+        res = subprocess.run([os.path.join(HERE, 'bin', 'visitor-tracker'), 'score', '--json', '--gt', seed_gt, '--results', out],
                              capture_output=True, text=True, check=True).stdout
         m = json.loads(res)
         m = m if 'MOTA' in m else next(iter(m.values()))
         rows.append((seed, m['MOTA'], m['IDF1'], m['IDSW']))
         print(f'{seed:4d}  {m["MOTA"]:.4f}  {m["IDF1"]:.4f}  {m["IDSW"]}', flush=True)
     j = [r for r in rows if r[0] > 0]
-    print(f'\nover seeds 1..{a.seeds} (jitter {a.jitter}): MOTA {statistics.mean(r[1] for r in j):.4f} '
-          f'({statistics.stdev(r[1] for r in j):.4f})  IDF1 {statistics.mean(r[2] for r in j):.4f} '
-          f'({statistics.stdev(r[2] for r in j):.4f}), IDF1 from {min(r[2] for r in j):.4f} to {max(r[2] for r in j):.4f}')
+    sd = (lambda x: statistics.stdev(x) if len(x) > 1 else float('nan'))
+    print(f'\nover seeds 1..{a.seeds} (jitter {a.jitter}, stride {a.stride}): MOTA {statistics.mean(r[1] for r in j):.4f} '
+          f'({sd([r[1] for r in j]):.4f})  IDF1 {statistics.mean(r[2] for r in j):.4f} '
+          f'({sd([r[2] for r in j]):.4f}), IDF1 from {min(r[2] for r in j):.4f} to {max(r[2] for r in j):.4f}')
 
 
 def java_base_cp():
