@@ -14,8 +14,8 @@ starting at frame 1 + (seed - 1) mod N: frame rates below the shared sequences' 
 --reverse plays every sequence backwards (frame k becomes seqLength + 1 - k in det.txt and gt): exactly the
 same boxes, so the same detection quality, but an online tracker meets every crossing from the other side.
 It is one more draw of the crossing decisions that is free of the selection of tuning on the forward run.
-Seed 0 is the unperturbed det.txt (with --stride, the subsample from frame 1). A measuring aid, never part of the product; the thinned copies are
-written under --work (default target/perturbation, relative to the project) and are derived from MOT15: do not commit them.
+Seed 0 is the unperturbed det.txt (with --stride, the subsample from frame 1). A measuring aid, never part
+of the product; the thinned copies are written under --work (default target/perturbation, relative to the project) and are derived from MOT15: do not commit them.
 
 usage: tools/perturbation_study.py [--seeds 10] [--jitter 0.02] [--drop 0] [--stride 1] [--reverse] [--work DIR] [MOT_ROOT] [-- -Dtracker.key=value ...]
        (run from the project root after `mvn test-compile`; MOT_ROOT default ../shared/mot15/train)
@@ -40,6 +40,11 @@ import numpy as np
 HALVES = {'A': ['PETS09-S2L1', 'TUD-Campus', 'ETH-Pedcross2', 'KITTI-17'],
           'B': ['TUD-Stadtmitte', 'ETH-Sunnyday', 'ADL-Rundle-8']}
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def phase_of(seed, stride):
+    """First frame (0-based) of seed's subsample: seeds 1..stride give the stride distinct subsamples."""
+    return (seed - 1) % stride if seed else 0
 
 
 def subsample(lines, stride, phase):
@@ -69,7 +74,7 @@ def thin(root, out, seed, drop, jitter, stride=1, backwards=False):
     stride > 1, only every stride-th frame is kept (det.txt and gt alike, renumbered; frame rate and
     length in seqinfo.ini divided accordingly), starting at frame 1 + (seed - 1) mod stride."""
     rng = np.random.default_rng(seed)
-    phase = (seed - 1) % stride if seed else 0
+    phase = phase_of(seed, stride)
     for name in sorted(os.listdir(root)):
         src = os.path.join(root, name)
         if not os.path.isfile(os.path.join(src, 'gt', 'gt.txt')):
@@ -168,17 +173,15 @@ def video_study(a, java_base, keys):
     print('seed  MOTA    IDF1    IDSW')
     for seed in range(a.seeds + 1):
         cache, out = os.path.join(a.work, f'video{seed}.cache'), os.path.join(a.work, f'video{seed}.txt')
-        seed_gt, fps = gt, a.fps
+        src, seed_gt, fps = a.video_cache, gt, a.fps
         if a.stride > 1:
-            phase = (seed - 1) % a.stride if seed else 0
-            thinned = os.path.join(a.work, f'video{seed}.thinned.cache')
-            subsample_cache(a.video_cache, thinned, a.stride, phase)
-            jitter_cache(thinned, cache, seed if a.jitter else 0, a.jitter)
+            phase = phase_of(seed, a.stride)
+            src = os.path.join(a.work, f'video{seed}.thinned.cache')
+            subsample_cache(a.video_cache, src, a.stride, phase)
             seed_gt, fps = os.path.join(a.work, f'video{seed}.gt.txt'), a.fps / a.stride
             with open(gt) as fi, open(seed_gt, 'w') as fo:
                 fo.writelines(subsample(fi.readlines(), a.stride, phase))
-        else:
-            jitter_cache(a.video_cache, cache, seed, a.jitter)
+        jitter_cache(src, cache, seed if a.jitter else 0, a.jitter)
         subprocess.run([*java_base, '-Dtracker.high-score=0.7', *keys, '-cp', java_base_cp(),
                         'org.visitortracker.core.track.AppearanceReplay', 'replay', cache, repr(fps), out],
                        check=True, capture_output=True, cwd=HERE)
