@@ -53,13 +53,32 @@ public final class MotionAppearanceSearch extends LostVisitorStore {
         double appearanceCost = Double.isNaN(sim) ? 0 : cfg.searchAppearanceWeight() * (1 - sim);
         // Inside the motion gate a candidate must still look like the visitor: the longer the gap, the more
         // people the widening gate holds, and motion alone cannot tell them apart.
-        if (d <= radius) return !Double.isNaN(sim) && sim < cfg.searchMinSimilarity() ? Double.NaN : d / radius + appearanceCost;
+        if (d <= radius) {
+            if (Double.isNaN(sim)) return d / radius;
+            if (sim < cfg.searchMinSimilarity() || !withinJointGate(d / radius, sim)) return Double.NaN;
+            return d / radius + appearanceCost;
+        }
         // Outside the motion gate (came back elsewhere, turned round while out of sight): only a
         // nearly identical histogram brings the visitor back, ranked after every motion-consistent
         // candidate. Not the paper's 0.8: on PETS09-S2L1 14 % of pairs of different people correlate
         // at least 0.8 (half of the same person's pairs do), and such re-entries cost IDF1.
         if (!Double.isNaN(sim) && sim >= cfg.searchReentrySimilarity()) return 1 + appearanceCost;
         return Double.NaN;
+    }
+
+    /**
+     * The two gates, each normalised to 0 (perfect) .. 1 (at its limit), must not add up to more than
+     * {@code search-joint-gate}. Two separate gates (Deep SORT's admissibility: each cue within its own
+     * threshold) accept a candidate that is at the edge of both, far from where the visitor should be
+     * and only just similar enough; evidence from two independent cues that are each barely plausible
+     * is weak evidence together. On the demo video that corner held one wrong recovery (someone leaving
+     * where someone else enters), the right ones lie well inside it (docs/tracker.md, "The joint gate").
+     * 2 is the square of the two gates alone; without histograms the rule does nothing.
+     */
+    private boolean withinJointGate(double motion, double sim) {
+        double span = 1 - cfg.searchMinSimilarity();
+        double dissimilarity = span > 0 ? (1 - sim) / span : 0;
+        return motion + dissimilarity <= cfg.searchJointGate();
     }
 
     @Override

@@ -40,7 +40,8 @@ public record TrackerConfig(
         double interpolateMaxGapSeconds,
         AppearanceMeasure appearanceMeasure,
         double searchMinSimilarity,
-        boolean searchYoungTracks) {
+        boolean searchYoungTracks,
+        double searchJointGate) {
 
     public enum Method { VISITOR, PAPER }
 
@@ -94,6 +95,7 @@ public record TrackerConfig(
         }
         range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
         range("search-min-similarity", searchMinSimilarity, -1, 1);
+        range("search-joint-gate", searchJointGate, 1, 2);
         if (appearanceMeasure == null) throw new ConfigException(PREFIX + "appearance-measure", "must be correlation or bhattacharyya");
     }
 
@@ -118,7 +120,7 @@ public record TrackerConfig(
                 maxAge, maxAgeSeconds, score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
                 kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
-                appearanceMeasure, searchMinSimilarity, searchYoungTracks);
+                appearanceMeasure, searchMinSimilarity, searchYoungTracks, searchJointGate);
     }
 
     public static TrackerConfig defaults() {
@@ -157,7 +159,8 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600),
                 s.getEnum(PREFIX + "appearance-measure", AppearanceMeasure.BHATTACHARYYA),
                 s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1),
-                s.getBoolean(PREFIX + "search-young-tracks", true));
+                s.getBoolean(PREFIX + "search-young-tracks", true),
+                s.getDouble(PREFIX + "search-joint-gate", 1.5, 1, 2));
     }
 
     /**

@@ -50,6 +50,27 @@ class MotionAppearanceSearchTest {
     }
 
     @Test
+    void aCandidateAtTheEdgeOfBothGatesIsNotTaken() {
+        ColorHistogram visitor = twoBins(0, 1, 0.9f), barely = twoBins(0, 1, 0.1f), same = twoBins(0, 1, 0.85f);
+        double barelySim = barely.bhattacharyya(visitor);
+        assertTrue(barelySim >= cfg().searchMinSimilarity() && barelySim < 0.65, "passes the appearance gate, but only just: " + barelySim);
+        assertTrue(same.bhattacharyya(visitor) > 0.95);
+        // Expected centre at frame 15: (130, 150); gate radius 100 * (1.0 + 0.1 * 0.5 s) = 105 px.
+        BoundingBox atExpected = new BoundingBox(110, 100, 40, 100);
+        BoundingBox nearEdge = new BoundingBox(110 + 100, 100, 40, 100); // 0.95 of the radius away
+        MotionAppearanceSearch search = new MotionAppearanceSearch(cfg(), FPS);
+        assertEquals(1.5, cfg().searchJointGate());
+
+        assertTrue(Double.isNaN(search.cost(lost(visitor), 15, nearEdge, barely)), "far off and barely similar");
+        assertFalse(Double.isNaN(search.cost(lost(visitor), 15, nearEdge, same)), "far off, but the same colours");
+        assertFalse(Double.isNaN(search.cost(lost(visitor), 15, atExpected, barely)), "barely similar, but where expected");
+        assertFalse(Double.isNaN(search.cost(lost(visitor), 15, nearEdge, null)), "no histogram: motion alone decides");
+
+        MotionAppearanceSearch square = new MotionAppearanceSearch(cfg("tracker.search-joint-gate", "2"), FPS);
+        assertFalse(Double.isNaN(square.cost(lost(visitor), 15, nearEdge, barely)), "2: only the two gates");
+    }
+
+    @Test
     void theMeasureIsConfigurable() {
         ColorHistogram a = twoBins(0, 1, 0.7f), b = twoBins(0, 1, 0.6f);
         assertEquals(a.bhattacharyya(b), cfg().similarity(a, b), 1e-12);
