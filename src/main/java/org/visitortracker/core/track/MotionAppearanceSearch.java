@@ -72,7 +72,7 @@ public final class MotionAppearanceSearch extends LostVisitorStore {
      * threshold) accept a candidate that is at the edge of both, far from where the visitor should be
      * and only just similar enough; evidence from two independent cues that are each barely plausible
      * is weak evidence together. On the demo video that corner held one wrong recovery (someone leaving
-     * where someone else enters), the right ones lie well inside it (docs/tracker.md, "The joint gate").
+     * where someone else enters), the right ones lie well inside it (docs/tracker.md, "The joint gate (session 5)").
      * 2 is the square of the two gates alone; without histograms the rule does nothing.
      */
     private boolean withinJointGate(double motion, double sim) {
