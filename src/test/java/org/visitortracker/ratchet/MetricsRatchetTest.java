@@ -47,29 +47,10 @@ class MetricsRatchetTest {
         Path out = Files.createTempDirectory("vt-ratchet");
         Map<String, Map<String, Double>> measured = new TreeMap<>();
         MotScorer scorer = new MotScorer();
-        List<MotMetrics> detOnly = new ArrayList<>();
-        for (String seq : SEQUENCES) {
-            Path dir = root.resolve(seq);
-            Path res = out.resolve("det").resolve(seq + ".txt");
-            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(null, dir.resolve("det/det.txt"), dir.resolve("seqinfo.ini"), seq, 0), settings);
-            SingleThreadRunner.run(new RunContext(p, null, res, null));
-            MotMetrics m = scorer.scoreFiles(dir.resolve("gt/gt.txt"), res);
-            detOnly.add(m);
-            measured.put("det/" + seq, figures(m));
-        }
-        measured.put("det/OVERALL", figures(MotMetrics.combine(detOnly)));
-        List<MotMetrics> slow = new ArrayList<>();
-        for (String seq : SEQUENCES) {
-            Path dir = out.resolve("stride" + STRIDE).resolve(seq);
-            subsample(root.resolve(seq), dir, STRIDE);
-            Path res = out.resolve("det-stride" + STRIDE).resolve(seq + ".txt");
-            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(null, dir.resolve("det/det.txt"), dir.resolve("seqinfo.ini"), seq, 0), settings);
-            SingleThreadRunner.run(new RunContext(p, null, res, null));
-            MotMetrics m = scorer.scoreFiles(dir.resolve("gt/gt.txt"), res);
-            slow.add(m);
-            measured.put("det-stride" + STRIDE + "/" + seq, figures(m));
-        }
-        measured.put("det-stride" + STRIDE + "/OVERALL", figures(MotMetrics.combine(slow)));
+        measureDetOnly("det", root, SEQUENCES, settings, scorer, out, measured);
+        Path slow = out.resolve("stride" + STRIDE);
+        for (String seq : SEQUENCES) subsample(root.resolve(seq), slow.resolve(seq), STRIDE);
+        measureDetOnly("det-stride" + STRIDE, slow, SEQUENCES, settings, scorer, out, measured);
         Path video = Path.of("data/vtest.avi");
         if (Files.isRegularFile(video)) {
             Path res = out.resolve("video").resolve("PETS09-S2L1.txt");
@@ -105,6 +86,22 @@ class MetricsRatchetTest {
             System.out.println("improved beyond the baseline (raise it with -Dratchet.update=true): " + improvements);
         }
         assertTrue(regressions.isEmpty(), "metrics regressed:\n" + String.join("\n", regressions) + "\n" + table);
+    }
+
+    /** Our tracker on each sequence's det.txt under {@code root}, scored as {@code prefix/SEQ} and {@code prefix/OVERALL}. */
+    static void measureDetOnly(String prefix, Path root, List<String> sequences, Settings settings, MotScorer scorer, Path out,
+                               Map<String, Map<String, Double>> measured) {
+        List<MotMetrics> all = new ArrayList<>();
+        for (String seq : sequences) {
+            Path dir = root.resolve(seq);
+            Path res = out.resolve(prefix).resolve(seq + ".txt");
+            ConfiguredPipeline p = new ConfiguredPipeline(new RunSpec(null, dir.resolve("det/det.txt"), dir.resolve("seqinfo.ini"), seq, 0), settings);
+            SingleThreadRunner.run(new RunContext(p, null, res, null));
+            MotMetrics m = scorer.scoreFiles(dir.resolve("gt/gt.txt"), res);
+            all.add(m);
+            measured.put(prefix + "/" + seq, figures(m));
+        }
+        measured.put(prefix + "/OVERALL", figures(MotMetrics.combine(all)));
     }
 
     /**
