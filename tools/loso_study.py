@@ -26,9 +26,8 @@ import os
 import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-HALVES = {'A': ['PETS09-S2L1', 'TUD-Campus', 'ETH-Pedcross2', 'KITTI-17'],
-          'B': ['TUD-Stadtmitte', 'ETH-Sunnyday', 'ADL-Rundle-8']}
+from perturbation_study import HALVES, HERE, java_base_cp
+
 DEFAULT_GRID = ['tracker.max-age=2,3,4', 'tracker.min-hits=2,3,4', 'tracker.high-score=0.85,0.9,0.95',
                 'tracker.search-seconds=1,2,3', 'tracker.search-gate=0.75,1.0,1.25']
 DEFAULTS = {'tracker.max-age': '3', 'tracker.min-hits': '3', 'tracker.high-score': '0.9',
@@ -81,8 +80,7 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     axes = [(g.split('=', 1)[0], g.split('=', 1)[1].split(',')) for g in grid_args]
     configs = [tuple(zip([k for k, _ in axes], values)) for values in itertools.product(*[v for _, v in axes])]
-    cp = open(os.path.join(HERE, 'target', 'classpath.txt')).read().strip()
-    classpath = f'{HERE}/target/classes:{HERE}/target/test-classes:{cp}'
+    classpath = java_base_cp()
 
     sort_dir = os.path.join(a.work, 'sort')
     os.makedirs(sort_dir, exist_ok=True)
