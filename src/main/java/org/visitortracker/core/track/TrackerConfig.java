@@ -19,6 +19,7 @@ public record TrackerConfig(
         double minHitsSeconds,
         int maxAge,
         double maxAgeSeconds,
+        double minCoastSeconds,
         double highScore,
         boolean lowScoreStage,
         double lowIouThreshold,
@@ -67,6 +68,10 @@ public record TrackerConfig(
         range("min-hits-seconds", minHitsSeconds, 0, 3600);
         if (maxAge < 0 || maxAge > 1000) throw new ConfigException(PREFIX + "max-age", maxAge + " is out of range; allowed 0 to 1000");
         range("max-age-seconds", maxAgeSeconds, 0, 3600);
+        range("min-coast-seconds", minCoastSeconds, 0, 3600);
+        if (minCoastSeconds > maxAgeSeconds) {
+            throw new ConfigException(PREFIX + "min-coast-seconds", minCoastSeconds + " is out of range; allowed 0 to max-age-seconds (" + maxAgeSeconds + ")");
+        }
         range("high-score", highScore, 0, 1);
         range("low-iou-threshold", lowIouThreshold, 0, 1);
         range("low-score-size-noise", lowScoreSizeNoise, 1, 10);
@@ -117,7 +122,7 @@ public record TrackerConfig(
      */
     public TrackerConfig withHighScore(double score) {
         return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, minHitsSeconds,
-                maxAge, maxAgeSeconds, score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
+                maxAge, maxAgeSeconds, minCoastSeconds, score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
                 kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
                 appearanceMeasure, searchMinSimilarity, searchYoungTracks, searchJointGate);
@@ -138,6 +143,7 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "min-hits-seconds", 0.43, 0, 3600),
                 s.getInt(PREFIX + "max-age", 3, 0, 1000),
                 s.getDouble(PREFIX + "max-age-seconds", 0.43, 0, 3600),
+                s.getDouble(PREFIX + "min-coast-seconds", 0.13, 0, 3600),
                 s.getDouble(PREFIX + "high-score", 0.9, 0, 1),
                 s.getBoolean(PREFIX + "low-score-stage", true),
                 s.getDouble(PREFIX + "low-iou-threshold", 0.3, 0, 1),
@@ -165,15 +171,21 @@ public record TrackerConfig(
 
     /**
      * Frames a visitor coasts at {@code frameRate}: {@code max-age} frames, but never longer than
-     * {@code max-age-seconds} (and at least one frame while {@code max-age} is at least one). A miss of
-     * the detector lasts a frame or two whatever the frame rate, which is why coasting is counted in
-     * frames; but a prediction drifts with time, and at a low frame rate three frames are a long
-     * extrapolation. The cap is the longest coast the MOT15 sequences validated (3 frames at 7 fps);
-     * subsampled copies of them show that longer coasts lose identities (docs/tracker.md, "Frame rates
-     * below the tuning data's").
+     * {@code max-age-seconds} (and at least one frame while {@code max-age} is at least one), and never
+     * shorter than {@code min-coast-seconds}. A miss of the detector lasts a frame or two whatever the
+     * frame rate, which is why coasting is counted in frames; but a prediction drifts with time, and at a
+     * low frame rate three frames are a long extrapolation. The cap is the longest coast the MOT15
+     * sequences validated (3 frames at 7 fps); subsampled copies of them show that longer coasts lose
+     * identities (docs/tracker.md, "Frame rates below the tuning data's"). The floor is for the other end:
+     * where two people cross, the one behind is hidden for a time, not for a number of frames, and at
+     * 25-30 fps three frames (0.10-0.12 s) end the coast before the TUD crossings release the hidden
+     * person (4 frames there; docs/tracker.md, "A floor on coasting (session 6)"). {@code max-age} 0
+     * (no coasting) is kept.
      */
     public int coastFrames(double frameRate) {
-        return Math.min(maxAge, Math.max(1, framesWithin(maxAgeSeconds, frameRate)));
+        if (maxAge == 0) return 0;
+        int longest = Math.max(1, framesWithin(maxAgeSeconds, frameRate));
+        return Math.min(Math.max(maxAge, framesCovering(minCoastSeconds, frameRate)), longest);
     }
 
     /**
@@ -189,6 +201,11 @@ public record TrackerConfig(
     /** Whole frames that fit in {@code seconds}; the epsilon keeps e.g. 3/7 s at 7 fps at 3 frames. */
     static int framesWithin(double seconds, double frameRate) {
         return (int) Math.floor(seconds * frameRate + 1e-9);
+    }
+
+    /** Fewest whole frames that last {@code seconds}; the epsilon keeps e.g. 0.4 s at 10 fps at 4 frames. */
+    static int framesCovering(double seconds, double frameRate) {
+        return (int) Math.ceil(seconds * frameRate - 1e-9);
     }
 
     /** A duration in frames at {@code frameRate}, at least 0. */

@@ -27,7 +27,7 @@ import java.util.Set;
  *       gate {@code low-iou-threshold}; unmatched low-scored detections are dropped, never start tracks.</li>
  *   <li>Confirmation after {@code min-hits} hits (at most {@code min-hits-seconds},
  *       {@link TrackerConfig#confirmationHits}; tentative tracks die at their first miss); confirmed
- *       tracks coast {@code max-age} frames (at most {@code max-age-seconds}, {@link TrackerConfig#coastFrames})
+ *       tracks coast {@code max-age} frames (at most {@code max-age-seconds}, at least {@code min-coast-seconds}, {@link TrackerConfig#coastFrames})
  *       on the filter's prediction, then are lost: handed to the
  *       {@link LostVisitorSearch} for {@code search-seconds}, after which they depart.</li>
  *   <li>With histograms, the search may also give a lost visitor a track confirmed while the visitor was

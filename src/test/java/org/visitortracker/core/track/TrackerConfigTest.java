@@ -63,7 +63,7 @@ class TrackerConfigTest {
     void compactConstructorValidatesToo() {
         TrackerConfig d = TrackerConfig.defaults();
         ConfigException e = assertThrows(ConfigException.class, () -> new TrackerConfig(d.method(), d.similarityThreshold(),
-                d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.minHitsSeconds(), d.maxAge(), d.maxAgeSeconds(), d.highScore(), d.lowScoreStage(),
+                d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.minHitsSeconds(), d.maxAge(), d.maxAgeSeconds(), d.minCoastSeconds(), d.highScore(), d.lowScoreStage(),
                 d.lowIouThreshold(), d.lowScoreSizeNoise(), d.trackScoreMargin(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
                 d.searchSizeRatio(), d.searchAppearanceWeight(), d.searchReentrySimilarity(), d.kalmanPositionNoise(), d.kalmanVelocityNoise(),
                 d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.kalmanHeightFactor(), d.interpolate(), d.interpolateMaxGapSeconds(),
@@ -77,7 +77,7 @@ class TrackerConfigTest {
         TrackerConfig d = TrackerConfig.defaults();
         assertEquals(0.43, d.maxAgeSeconds());
         assertEquals(3, d.coastFrames(7), "3 frames at 7 fps are 0.43 s: the cap changes nothing there");
-        assertEquals(3, d.coastFrames(30));
+        assertEquals(3, d.coastFrames(14));
         assertEquals(2, d.coastFrames(14.0 / 3));
         assertEquals(1, d.coastFrames(2.5));
         assertEquals(1, d.coastFrames(0.5), "at least one frame");
@@ -86,6 +86,24 @@ class TrackerConfigTest {
         ConfigException e = assertThrows(ConfigException.class,
                 () -> TrackerConfig.from(Settings.of(Map.of("tracker.max-age-seconds", "-1"))));
         assertEquals("tracker.max-age-seconds", e.key());
+    }
+
+    @Test
+    void coastingHasAFloorInSeconds() {
+        TrackerConfig d = TrackerConfig.defaults();
+        assertEquals(0.13, d.minCoastSeconds());
+        assertEquals(4, d.coastFrames(25), "3 frames at 25 fps are 0.12 s, below the floor");
+        assertEquals(4, d.coastFrames(30));
+        assertEquals(3, d.coastFrames(14), "the floor is 2 frames at 14 fps: max-age rules");
+        TrackerConfig none = TrackerConfig.from(Settings.of(Map.of("tracker.max-age", "0")));
+        assertEquals(0, none.coastFrames(30), "max-age 0 still means no coasting");
+        TrackerConfig tight = TrackerConfig.from(Settings.of(Map.of("tracker.min-coast-seconds", "0.3", "tracker.max-age-seconds", "0.3")));
+        assertEquals(9, tight.coastFrames(30));
+        assertEquals(1, tight.coastFrames(2.5), "the cap still wins below one frame of it");
+        ConfigException e = assertThrows(ConfigException.class,
+                () -> TrackerConfig.from(Settings.of(Map.of("tracker.min-coast-seconds", "0.5"))));
+        assertEquals("tracker.min-coast-seconds", e.key());
+        assertTrue(e.getMessage().contains("max-age-seconds"), e.getMessage());
     }
 
     @Test

@@ -119,14 +119,15 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
     }
 
     @Test
-    void coastsNoLongerThanMaxAgeSecondsAtALowFrameRate() {
+    void coastsWithinMaxAgeSecondsAndMinCoastSeconds() {
         SyntheticScene s = new SyntheticScene(6, 60).walk(1, 1, 20, 20, 3, 0, 1, 20).build(0.95);
         for (double fps : new double[] {2.5, 7, 30}) {
             List<TrackerUpdate> ups = new ArrayList<>();
             s.run(new VisitorTracker(TrackerConfig.defaults(), fps), false, ups);
             int lostAt = ups.stream().filter(u -> u.lost().contains(1)).findFirst().orElseThrow().frame();
-            // 3 frames are 1.2 s at 2.5 fps, beyond max-age-seconds (0.43): one frame of coasting there
-            assertEquals(20 + (fps < 3 ? 1 : 3) + 1, lostAt, "at " + fps + " fps");
+            // 3 frames are 1.2 s at 2.5 fps, beyond max-age-seconds (0.43): one frame of coasting there;
+            // at 30 fps they are 0.1 s, below min-coast-seconds (0.13): four frames
+            assertEquals(20 + (fps < 3 ? 1 : fps > 25 ? 4 : 3) + 1, lostAt, "at " + fps + " fps");
         }
     }
 
