@@ -6,7 +6,7 @@ import picocli.CommandLine.Command;
 /** {@code bin/visitor-tracker}: run the tracker, score results. Exit 0 ok, 2 bad usage or input, 1 failure at run time. */
 @Command(name = "visitor-tracker", mixinStandardHelpOptions = true, version = "visitor-tracker 0.1.0",
         description = "Multi-agent visitor tracking for open cultural places (JADE + OpenCV + H2).",
-        subcommands = {RunCommand.class, ScoreCommand.class, JoinCommand.class})
+        subcommands = {RunCommand.class, ScoreCommand.class, RefineCommand.class, JoinCommand.class})
 public final class Main implements Runnable {
     @Override
     public void run() {

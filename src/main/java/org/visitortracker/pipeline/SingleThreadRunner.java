@@ -101,7 +101,7 @@ public final class SingleThreadRunner {
                 }
                 ctx.progress(new RunContext.Progress(k, counter.present(), born - merged));
             }
-            results.addAll(tracker.finish());
+            { List<TrackedObject> all = tracker.finish(results); results.clear(); results.addAll(all); }
             if (reader != null) reconnects = reader.reconnects();
         }
         if (ctx.resultsFile() != null) MotFile.writeResults(ctx.resultsFile(), results);

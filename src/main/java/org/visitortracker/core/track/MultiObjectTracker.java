@@ -4,6 +4,7 @@ import org.visitortracker.core.model.ColorHistogram;
 import org.visitortracker.core.model.Detection;
 import org.visitortracker.core.model.TrackedObject;
 
+import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -42,4 +43,15 @@ public interface MultiObjectTracker {
 
     /** End of stream: extra result lines (e.g. offline gap filling); online trackers return none. */
     List<TrackedObject> finish();
+
+    /**
+     * End of stream, given every line {@code written} so far: the complete result. Online, that is
+     * {@code written} and {@link #finish()}'s lines; an offline refinement may also change written lines
+     * (smoothing, {@link TrackSmoother}).
+     */
+    default List<TrackedObject> finish(List<TrackedObject> written) {
+        List<TrackedObject> all = new ArrayList<>(written);
+        all.addAll(finish());
+        return all;
+    }
 }

@@ -39,6 +39,7 @@ public record TrackerConfig(
         double kalmanHeightFactor,
         boolean interpolate,
         double interpolateMaxGapSeconds,
+        double smoothSeconds,
         AppearanceMeasure appearanceMeasure,
         double searchMinSimilarity,
         boolean searchYoungTracks,
@@ -99,6 +100,7 @@ public record TrackerConfig(
             throw new ConfigException(PREFIX + "kalman-height-factor", kalmanHeightFactor + " is out of range; allowed above 0 up to 10");
         }
         range("interpolate-max-gap-seconds", interpolateMaxGapSeconds, 0, 3600);
+        range("smooth-seconds", smoothSeconds, 0, 10);
         range("search-min-similarity", searchMinSimilarity, -1, 1);
         range("search-joint-gate", searchJointGate, 1, 2);
         if (appearanceMeasure == null) throw new ConfigException(PREFIX + "appearance-measure", "must be correlation or bhattacharyya");
@@ -124,7 +126,7 @@ public record TrackerConfig(
         return new TrackerConfig(method, similarityThreshold, paperIouThreshold, histogramAlpha, iouThreshold, minHits, minHitsSeconds,
                 maxAge, maxAgeSeconds, minCoastSeconds, score, lowScoreStage, lowIouThreshold, lowScoreSizeNoise, trackScoreMargin, appearanceWeight, searchSeconds, searchGate, searchGateGrowth,
                 searchSizeRatio, searchAppearanceWeight, searchReentrySimilarity, kalmanPositionNoise, kalmanVelocityNoise,
-                kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds,
+                kalmanMeasurementNoise, kalmanAspectNoise, kalmanHeightFactor, interpolate, interpolateMaxGapSeconds, smoothSeconds,
                 appearanceMeasure, searchMinSimilarity, searchYoungTracks, searchJointGate);
     }
 
@@ -162,7 +164,8 @@ public record TrackerConfig(
                 s.getDouble(PREFIX + "kalman-aspect-noise", 0.02, 0, 10),
                 s.getDouble(PREFIX + "kalman-height-factor", 0.3, 0, 10),
                 s.getBoolean(PREFIX + "interpolate", false),
-                s.getDouble(PREFIX + "interpolate-max-gap-seconds", 2, 0, 3600),
+                s.getDouble(PREFIX + "interpolate-max-gap-seconds", 1, 0, 3600),
+                s.getDouble(PREFIX + "smooth-seconds", 0.2, 0, 10),
                 s.getEnum(PREFIX + "appearance-measure", AppearanceMeasure.BHATTACHARYYA),
                 s.getDouble(PREFIX + "search-min-similarity", 0.5, -1, 1),
                 s.getBoolean(PREFIX + "search-young-tracks", true),

@@ -46,6 +46,7 @@ public final class VisitorTracker implements MultiObjectTracker {
 
     private final TrackerConfig cfg;
     private final int maxLostFrames;
+    private final double smoothFrames;
     private final int maxAge;
     private final int minHits;
     private final int maxGap;
@@ -71,6 +72,7 @@ public final class VisitorTracker implements MultiObjectTracker {
         this.maxAge = cfg.coastFrames(frameRate);
         this.minHits = cfg.confirmationHits(frameRate);
         this.maxGap = TrackerConfig.frames(cfg.interpolateMaxGapSeconds(), frameRate);
+        this.smoothFrames = cfg.smoothSeconds() * frameRate;
         this.search = search;
         this.minTrackScore = cfg.highScore() - cfg.trackScoreMargin();
     }
@@ -350,5 +352,12 @@ public final class VisitorTracker implements MultiObjectTracker {
     public List<TrackedObject> finish() {
         if (!cfg.interpolate()) return List.of();
         return GapInterpolator.fill(written, maxGap);
+    }
+
+    /** Offline ({@code tracker.interpolate}): the gaps filled, then every visitor's boxes smoothed. */
+    @Override
+    public List<TrackedObject> finish(List<TrackedObject> all) {
+        if (!cfg.interpolate()) return new ArrayList<>(all);
+        return TrackSmoother.fillAndSmooth(all, maxGap, smoothFrames);
     }
 }

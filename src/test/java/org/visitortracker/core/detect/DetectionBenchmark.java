@@ -7,6 +7,7 @@ import org.visitortracker.config.Settings;
 import org.visitortracker.core.geometry.Calibration;
 import org.visitortracker.core.model.BoundingBox;
 import org.visitortracker.core.model.Detection;
+import org.visitortracker.core.model.TrackedObject;
 import org.visitortracker.cv.OpenCv;
 import org.visitortracker.mot.MotFile;
 import org.visitortracker.mot.MotRow;
@@ -88,7 +89,7 @@ public final class DetectionBenchmark {
                 if (dump.contains(n)) dump(frame, det.lastMask(), found, gtRows, n, out);
             }
         }
-        if (tracker != null) tracks.addAll(tracker.finish());
+        if (tracker != null) { List<TrackedObject> refined = tracker.finish(tracks); tracks.clear(); tracks.addAll(refined); }
         double total = (System.nanoTime() - t0) / 1e9;
         double cpu = (processCpuNanos() - cpu0) / 1e9;
         cap.release();

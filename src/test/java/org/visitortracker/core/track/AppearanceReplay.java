@@ -118,7 +118,7 @@ public final class AppearanceReplay {
                 rows.addAll(tracker.update(frame, dets, hists).tracked());
             }
         }
-        rows.addAll(tracker.finish());
+        { List<TrackedObject> all = tracker.finish(rows); rows.clear(); rows.addAll(all); }
         return rows;
     }
 }

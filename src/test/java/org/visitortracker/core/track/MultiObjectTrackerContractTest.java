@@ -132,8 +132,9 @@ abstract class MultiObjectTrackerContractTest {
     @Test
     void finishAddsNothingByDefault() {
         MultiObjectTracker t = create();
-        busyScene(3).run(t, true, null);
+        List<TrackedObject> written = busyScene(3).run(t, true, null);
         assertEquals(List.of(), t.finish());
+        assertEquals(written, t.finish(written), "online, the complete result is what was written");
     }
 
     @Test

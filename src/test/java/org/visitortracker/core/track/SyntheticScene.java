@@ -90,7 +90,7 @@ final class SyntheticScene {
             if (updates != null) updates.add(u);
             out.addAll(u.tracked());
         }
-        out.addAll(tracker.finish());
+        { List<TrackedObject> all = tracker.finish(out); out.clear(); out.addAll(all); }
         return out;
     }
 

@@ -78,7 +78,6 @@ class TrackerAccuracyIT {
         for (int f = 1; f <= last; f++) {
             rows.addAll(tracker.update(f, dets.getOrDefault(f, List.of()), null).tracked());
         }
-        rows.addAll(tracker.finish());
-        return rows;
+        return tracker.finish(rows);
     }
 }

@@ -66,7 +66,7 @@ class TrackerConfigTest {
                 d.paperIouThreshold(), d.histogramAlpha(), d.iouThreshold(), 0, d.minHitsSeconds(), d.maxAge(), d.maxAgeSeconds(), d.minCoastSeconds(), d.highScore(), d.lowScoreStage(),
                 d.lowIouThreshold(), d.lowScoreSizeNoise(), d.trackScoreMargin(), d.appearanceWeight(), d.searchSeconds(), d.searchGate(), d.searchGateGrowth(),
                 d.searchSizeRatio(), d.searchAppearanceWeight(), d.searchReentrySimilarity(), d.kalmanPositionNoise(), d.kalmanVelocityNoise(),
-                d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.kalmanHeightFactor(), d.interpolate(), d.interpolateMaxGapSeconds(),
+                d.kalmanMeasurementNoise(), d.kalmanAspectNoise(), d.kalmanHeightFactor(), d.interpolate(), d.interpolateMaxGapSeconds(), d.smoothSeconds(),
                 d.appearanceMeasure(), d.searchMinSimilarity(), d.searchYoungTracks(), d.searchJointGate()));
         assertEquals("tracker.min-hits", e.key());
         assertEquals("tracker.min-hits: 0 is out of range; allowed 1 to 100", e.getMessage());

@@ -200,5 +200,9 @@ class VisitorTrackerTest extends MultiObjectTrackerContractTest {
             SyntheticScene.Person p = s.people.get(0);
             assertTrue(p.box(o.frame()).iou(o.box()) > 0.7, o.toString());
         }
+        // the complete offline result: the written rows and the filled ones, smoothed (tracker.smooth-seconds)
+        List<TrackedObject> all = t.finish(out);
+        assertEquals(out.size() + 7, all.size());
+        for (TrackedObject o : all) assertTrue(s.people.get(0).box(o.frame()).iou(o.box()) > 0.7, o.toString());
     }
 }
