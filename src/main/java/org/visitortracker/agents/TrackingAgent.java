@@ -114,9 +114,11 @@ public class TrackingAgent extends VtAgent {
 
     @Override
     protected void onEnd(Runnable done) {
-        List<TrackedObject> lines = List.copyOf(results);
+        List<TrackedObject> written = List.copyOf(results);
         var store = ctx.store();
         offload(() -> {
+            // the offline refinement, if configured, runs here, off the agent's thread
+            List<TrackedObject> lines = ctx.factory().refine(written);
             if (ctx.resultsFile() != null) MotFile.writeResults(ctx.resultsFile(), lines);
             if (store != null) store.flush().join();
             return lines.size();

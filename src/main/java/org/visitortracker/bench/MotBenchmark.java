@@ -48,9 +48,13 @@ import java.util.TreeMap;
 public final class MotBenchmark {
     public static final String PUBLIC = "public", VIDEO = "video";
     static final String VISITOR_PUBLIC = "visitor-public", PAPER_PUBLIC = "paper-public",
-            VISITOR_VIDEO = "visitor-video", PAPER_VIDEO = "paper-video";
+            VISITOR_VIDEO = "visitor-video", PAPER_VIDEO = "paper-video",
+            VISITOR_PUBLIC_OFFLINE = "visitor-public-offline", VISITOR_VIDEO_OFFLINE = "visitor-video-offline";
     /** The benchmark's own configurations, in report order. */
-    static final List<String> CONFIGS = List.of(VISITOR_PUBLIC, PAPER_PUBLIC, VISITOR_VIDEO, PAPER_VIDEO);
+    static final List<String> CONFIGS = List.of(VISITOR_PUBLIC, PAPER_PUBLIC, VISITOR_VIDEO, PAPER_VIDEO,
+            VISITOR_PUBLIC_OFFLINE, VISITOR_VIDEO_OFFLINE);
+    /** The offline refinement (docs/tracker.md, "Offline refinement"): reported apart from the online runs. */
+    static final Map<String, String> OFFLINE = Map.of("tracker.method", "visitor", "tracker.interpolate", "true");
 
     /**
      * @param modes     public and/or video; empty = public for every sequence with a det.txt plus video for those with frames
@@ -193,6 +197,9 @@ public final class MotBenchmark {
         configs.put(PAPER_VIDEO, "The paper's pipeline from the frames: `tracker.method=paper`, `detector.method=contour` (MOG2 + contours), "
                 + "`histogram.parts=1` (one histogram of the whole box), `tracker.similarity-threshold=" + baseThreshold + "`");
 
+        configs.put(VISITOR_PUBLIC_OFFLINE, "As `visitor-public`, with the offline refinement (`tracker.interpolate=true`: gaps filled, "
+                + "boxes smoothed at the end of the stream). Not online; reported apart");
+        configs.put(VISITOR_VIDEO_OFFLINE, "As `visitor-video`, with the offline refinement (`tracker.interpolate=true`). Not online; reported apart");
         for (Map.Entry<String, Path> e : options.external().entrySet()) {
             configs.put(e.getKey(), "Another tracker's results from `" + ReportWriter.shown(e.getValue()) + "` (`bench.external`): "
                     + "not run by the benchmark, scored by the same scorer; no fps");
@@ -203,10 +210,12 @@ public final class MotBenchmark {
         for (BenchSequence s : publicSeqs) {
             plan.add(planned(VISITOR_PUBLIC, s, PUBLIC, Map.of("tracker.method", "visitor")));
             plan.add(planned(PAPER_PUBLIC, s, PUBLIC, Map.of("tracker.method", "paper")));
+            plan.add(planned(VISITOR_PUBLIC_OFFLINE, s, PUBLIC, OFFLINE));
         }
         for (BenchSequence s : videoSeqs) {
             plan.add(planned(VISITOR_VIDEO, s, VIDEO, Map.of("tracker.method", "visitor")));
             plan.add(planned(PAPER_VIDEO, s, VIDEO, paperVideo(baseThreshold)));
+            plan.add(planned(VISITOR_VIDEO_OFFLINE, s, VIDEO, OFFLINE));
         }
         List<Planned> paperSweep = new ArrayList<>();
         List<Planned> visitorProbe = new ArrayList<>();
@@ -279,7 +288,7 @@ public final class MotBenchmark {
             MotMetrics all = ReportWriter.overall(report.runsOf(c));
             if (all != null) {
                 double fps = ReportWriter.overallFps(report.runsOf(c));
-                System.err.printf(Locale.ROOT, "%-15s OVERALL MOTA %5.1f  IDF1 %5.1f  HOTA %5.1f%s%n", c,
+                System.err.printf(Locale.ROOT, "%-22s OVERALL MOTA %5.1f  IDF1 %5.1f  HOTA %5.1f%s%n", c,
                         100 * all.mota(), 100 * all.idf1(), 100 * all.hota(),
                         Double.isNaN(fps) ? "" : String.format(Locale.ROOT, "  (%.1f fps)", fps));
             }

@@ -5,8 +5,11 @@ import org.visitortracker.core.analysis.DepthEstimator;
 import org.visitortracker.core.analysis.DirectionEstimator;
 import org.visitortracker.core.analysis.GroundProjection;
 import org.visitortracker.core.analysis.SpeedEstimator;
+import org.visitortracker.core.model.TrackedObject;
 import org.visitortracker.core.track.LostVisitorSearch;
 import org.visitortracker.core.track.MultiObjectTracker;
+
+import java.util.List;
 
 /**
  * Builds the core objects of one run from its configuration. The agents and the single-thread runner
@@ -34,6 +37,16 @@ public interface PipelineFactory {
     Stages.AppearanceStage newAppearanceStage();
 
     MultiObjectTracker newTracker();
+
+    /**
+     * The complete result from every line written: the offline refinement when the configuration asks for
+     * it ({@code tracker.interpolate}), else the lines as they are. The agents' tracking role calls it at the
+     * end; {@link MultiObjectTracker#finish(List)} depends only on the lines and the settings, so a fresh
+     * tracker of the same configuration gives what the one-thread run's tracker gives.
+     */
+    default List<TrackedObject> refine(List<TrackedObject> written) {
+        return newTracker().finish(written);
+    }
 
     LostVisitorSearch newSearch();
 

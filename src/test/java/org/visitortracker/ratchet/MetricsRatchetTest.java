@@ -24,7 +24,8 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * The metrics ratchet (after norfair's): the default configuration is run on every shared MOT15
- * sequence with ground truth (Faster R-CNN boxes alone), on the same sequences at a third of their frame
+ * sequence with ground truth (Faster R-CNN boxes alone), on the same with the offline refinement
+ * ({@code tracker.interpolate=true}, reported apart from the online figures), on the same sequences at a third of their frame
  * rate (every third frame of det.txt and gt: 2.3 to 10 fps, below the rates the defaults were tuned at,
  * docs/tracker.md "Frame rates below the tuning data's") and on PETS09-S2L1 from the demo video, scored,
  * and compared with the checked-in baseline {@code src/test/resources/ratchet/baseline.json}. A figure
@@ -48,6 +49,7 @@ class MetricsRatchetTest {
         Map<String, Map<String, Double>> measured = new TreeMap<>();
         MotScorer scorer = new MotScorer();
         measureDetOnly("det", root, SEQUENCES, settings, scorer, out, measured);
+        measureDetOnly("det-offline", root, SEQUENCES, settings.with("tracker.interpolate", "true"), scorer, out, measured);
         Path slow = out.resolve("stride" + STRIDE);
         for (String seq : SEQUENCES) subsample(root.resolve(seq), slow.resolve(seq), STRIDE);
         measureDetOnly("det-stride" + STRIDE, slow, SEQUENCES, settings, scorer, out, measured);
