@@ -101,7 +101,9 @@ public final class SingleThreadRunner {
                 }
                 ctx.progress(new RunContext.Progress(k, counter.present(), born - merged));
             }
-            { List<TrackedObject> all = tracker.finish(results); results.clear(); results.addAll(all); }
+            List<TrackedObject> complete = tracker.finish(results);
+            results.clear();
+            results.addAll(complete);
             if (reader != null) reconnects = reader.reconnects();
         }
         if (ctx.resultsFile() != null) MotFile.writeResults(ctx.resultsFile(), results);

@@ -89,7 +89,11 @@ public final class DetectionBenchmark {
                 if (dump.contains(n)) dump(frame, det.lastMask(), found, gtRows, n, out);
             }
         }
-        if (tracker != null) { List<TrackedObject> refined = tracker.finish(tracks); tracks.clear(); tracks.addAll(refined); }
+        if (tracker != null) {
+            List<TrackedObject> complete = tracker.finish(tracks);
+            tracks.clear();
+            tracks.addAll(complete);
+        }
         double total = (System.nanoTime() - t0) / 1e9;
         double cpu = (processCpuNanos() - cpu0) / 1e9;
         cap.release();

@@ -118,7 +118,9 @@ public final class AppearanceReplay {
                 rows.addAll(tracker.update(frame, dets, hists).tracked());
             }
         }
-        { List<TrackedObject> all = tracker.finish(rows); rows.clear(); rows.addAll(all); }
+        List<TrackedObject> complete = tracker.finish(rows);
+        rows.clear();
+        rows.addAll(complete);
         return rows;
     }
 }

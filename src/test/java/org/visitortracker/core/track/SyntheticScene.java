@@ -90,7 +90,9 @@ final class SyntheticScene {
             if (updates != null) updates.add(u);
             out.addAll(u.tracked());
         }
-        { List<TrackedObject> all = tracker.finish(out); out.clear(); out.addAll(all); }
+        List<TrackedObject> complete = tracker.finish(out);
+        out.clear();
+        out.addAll(complete);
         return out;
     }
 
