@@ -101,9 +101,7 @@ public final class SingleThreadRunner {
                 }
                 ctx.progress(new RunContext.Progress(k, counter.present(), born - merged));
             }
-            List<TrackedObject> complete = tracker.finish(results);
-            results.clear();
-            results.addAll(complete);
+            results = tracker.finish(results);
             if (reader != null) reconnects = reader.reconnects();
         }
         if (ctx.resultsFile() != null) MotFile.writeResults(ctx.resultsFile(), results);

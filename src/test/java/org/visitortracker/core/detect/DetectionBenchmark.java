@@ -65,7 +65,7 @@ public final class DetectionBenchmark {
         org.visitortracker.core.track.TrackerConfig tcfg = org.visitortracker.core.track.TrackerConfig.from(s);
         org.visitortracker.core.track.MultiObjectTracker tracker = track
                 ? org.visitortracker.core.track.Trackers.create(tcfg, fps) : null;
-        List<org.visitortracker.core.model.TrackedObject> tracks = new ArrayList<>();
+        List<TrackedObject> tracks = new ArrayList<>();
         if (!s.unknownKeys().isEmpty()) throw new IllegalArgumentException("unknown keys " + s.unknownKeys());
         try (PersonDetector det = Detectors.create(cfg, cal);
              org.visitortracker.core.histogram.HistogramExtractor hist = new org.visitortracker.core.histogram.HistogramExtractor(hcfg)) {
@@ -89,11 +89,7 @@ public final class DetectionBenchmark {
                 if (dump.contains(n)) dump(frame, det.lastMask(), found, gtRows, n, out);
             }
         }
-        if (tracker != null) {
-            List<TrackedObject> complete = tracker.finish(tracks);
-            tracks.clear();
-            tracks.addAll(complete);
-        }
+        if (tracker != null) tracks = tracker.finish(tracks);
         double total = (System.nanoTime() - t0) / 1e9;
         double cpu = (processCpuNanos() - cpu0) / 1e9;
         cap.release();

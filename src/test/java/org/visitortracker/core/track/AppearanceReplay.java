@@ -118,9 +118,6 @@ public final class AppearanceReplay {
                 rows.addAll(tracker.update(frame, dets, hists).tracked());
             }
         }
-        List<TrackedObject> complete = tracker.finish(rows);
-        rows.clear();
-        rows.addAll(complete);
-        return rows;
+        return tracker.finish(rows);
     }
 }

@@ -90,10 +90,7 @@ final class SyntheticScene {
             if (updates != null) updates.add(u);
             out.addAll(u.tracked());
         }
-        List<TrackedObject> complete = tracker.finish(out);
-        out.clear();
-        out.addAll(complete);
-        return out;
+        return tracker.finish(out);
     }
 
     /** For each true person, the set of visitor ids the tracker wrote on it (the best-overlapping person, IoU >= 0.5). */
